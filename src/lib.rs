@@ -1,0 +1,8 @@
+//! `ident`: system identification of grey-box ODE models.
+//!
+//! Data flows one way: `problem` (TOML + CSV, validated) -> `model` (built-in equations with
+//! exact derivatives) -> `ode` (integrators, sensitivities) -> `objective` -> `estimate` ->
+//! `report`; `cli` wires them together.
+
+pub mod model;
+pub mod ode;

@@ -1,0 +1,452 @@
+//! Forward models: the right-hand side `x' = f(t, x, p)` and the outputs `y = h(t, x, p)` of
+//! every built-in model, with exact derivatives.
+//!
+//! Two layers, so that the rest of `ident` never depends on how a model is written:
+//! - [`Model`] is the object-safe interface that the integrators, the stiffness analysis and the
+//!   objective use. A model defined at run time from equations in a problem file implements it
+//!   directly (its expression tree is evaluated over dual numbers the same way).
+//! - [`Equations`] is how the built-in models are written: the right-hand side and the outputs
+//!   once, generic over num-dual's [`DualNum`], so that [`BuiltIn`] derives exact Jacobian-vector
+//!   products and Jacobians from them by seeding dual numbers (forward-mode AD).
+
+mod catalogue;
+pub mod dc_motor;
+pub mod dc_motor_drive;
+pub mod hydraulic_loop;
+pub mod nonlinear_rlc;
+pub mod nozzle;
+pub mod rc_circuit;
+pub mod reaction_wheel;
+pub mod rl_circuit;
+
+pub use catalogue::{build, describe, KINDS};
+
+use std::collections::BTreeMap;
+
+use num_dual::{Dual64, DualNum};
+
+/// Errors in building a model from a kind, options and constants.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+pub enum ModelError {
+    #[error("unknown model kind '{0}' (known: {known})", known = KINDS.join(", "))]
+    UnknownKind(String),
+    #[error("model '{kind}' has no option '{name}' (options: {known})")]
+    UnknownOption { kind: String, name: String, known: String },
+    #[error("option '{name}' of model '{kind}': {message}")]
+    BadOption { kind: String, name: String, message: String },
+    #[error("model '{kind}' has no constant '{name}' (constants: {known})")]
+    UnknownConstant { kind: String, name: String, known: String },
+    #[error("constant '{name}' of model '{kind}' must be finite, got {value}")]
+    BadConstant { kind: String, name: String, value: f64 },
+}
+
+/// A named scalar of a model (state, parameter, constant or output) with its default and unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Quantity {
+    pub name: String,
+    /// Default value (initial value for a state; unused for an output).
+    pub default: f64,
+    pub unit: String,
+    pub description: String,
+}
+
+impl Quantity {
+    pub fn new(name: impl Into<String>, default: f64, unit: &str, description: &str) -> Self {
+        Quantity { name: name.into(), default, unit: unit.to_string(), description: description.to_string() }
+    }
+}
+
+/// A structural option: a choice among words, or an integer with a lower limit.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OptionKind {
+    Choice(Vec<&'static str>),
+    Integer { min: i64 },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct OptionSpec {
+    pub name: &'static str,
+    pub kind: OptionKind,
+    pub default: OptionValue,
+    pub description: &'static str,
+}
+
+/// The value of an option as written in a problem file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OptionValue {
+    Text(String),
+    Integer(i64),
+}
+
+impl std::fmt::Display for OptionValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OptionValue::Text(s) => write!(f, "\"{s}\""),
+            OptionValue::Integer(i) => write!(f, "{i}"),
+        }
+    }
+}
+
+/// Options as given by a problem file (`[model] options`).
+pub type Options = BTreeMap<String, OptionValue>;
+/// Constant overrides as given by a problem file (`constants = { .. }`).
+pub type Constants = BTreeMap<String, f64>;
+
+/// Everything a user can know about a model instance: names, defaults, units. States are also
+/// outputs under their own names; `outputs` lists only the outputs beyond the states.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelInfo {
+    pub kind: &'static str,
+    pub title: &'static str,
+    pub states: Vec<Quantity>,
+    pub parameters: Vec<Quantity>,
+    pub constants: Vec<Quantity>,
+    pub options: Vec<OptionSpec>,
+    /// The option values this instance was built with (defaults filled in).
+    pub option_values: Vec<(String, OptionValue)>,
+    pub outputs: Vec<Quantity>,
+}
+
+impl ModelInfo {
+    pub fn n_states(&self) -> usize {
+        self.states.len()
+    }
+    pub fn n_parameters(&self) -> usize {
+        self.parameters.len()
+    }
+    /// Number of outputs, the states included.
+    pub fn n_outputs(&self) -> usize {
+        self.states.len() + self.outputs.len()
+    }
+    pub fn state_index(&self, name: &str) -> Option<usize> {
+        self.states.iter().position(|q| q.name == name)
+    }
+    pub fn parameter_index(&self, name: &str) -> Option<usize> {
+        self.parameters.iter().position(|q| q.name == name)
+    }
+    /// Index among all outputs (states first, then the extra outputs).
+    pub fn output_index(&self, name: &str) -> Option<usize> {
+        self.state_index(name)
+            .or_else(|| self.outputs.iter().position(|q| q.name == name).map(|i| i + self.states.len()))
+    }
+    pub fn output_names(&self) -> Vec<&str> {
+        self.states.iter().chain(&self.outputs).map(|q| q.name.as_str()).collect()
+    }
+    pub fn default_parameters(&self) -> Vec<f64> {
+        self.parameters.iter().map(|q| q.default).collect()
+    }
+    pub fn default_x0(&self) -> Vec<f64> {
+        self.states.iter().map(|q| q.default).collect()
+    }
+}
+
+/// Nonzero structure of the state Jacobian df/dx, which decides the linear solver.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sparsity {
+    Dense,
+    /// `J[i][j] == 0` whenever `j + lower < i` or `i + upper < j`.
+    Banded { lower: usize, upper: usize },
+}
+
+/// The interface every model offers to the rest of `ident`. Object-safe, so built-in models and
+/// models defined at run time are used alike (`Box<dyn Model>`).
+///
+/// Slices: `x` has `n_states`, `p` has `n_parameters`, outputs have `n_outputs` (states first).
+/// `rhs`, `rhs_jvp` and `jacobian_x` sit in the integrators' inner loops: keep them lean.
+pub trait Model: Send + Sync {
+    fn info(&self) -> &ModelInfo;
+
+    /// x' = f(t, x, p).
+    fn rhs(&self, t: f64, x: &[f64], p: &[f64], dx: &mut [f64]);
+
+    /// The directional derivative `df = f_x vx + f_p vp` at (t, x, p), exact; also writes f.
+    fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]);
+
+    /// The state Jacobian f_x: calls `set(row, col, value)` for every entry inside
+    /// [`Model::sparsity`] (entries outside it are zero).
+    fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64));
+
+    /// The parameter Jacobian f_p: calls `set(row, col, value)` for every entry (col = parameter).
+    fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64));
+
+    /// y = h(t, x, p) for every output (states first).
+    fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]);
+
+    /// `dy = h_x vx + h_p vp`, exact; also writes y.
+    fn outputs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], y: &mut [f64], dy: &mut [f64]);
+
+    fn sparsity(&self) -> Sparsity {
+        Sparsity::Dense
+    }
+
+    /// Times in the open interval after t0 where an input has a kink or jump: the integrators
+    /// stop there and restart, so that no step straddles a discontinuity of a derivative.
+    fn breakpoints(&self, _p: &[f64]) -> Vec<f64> {
+        Vec::new()
+    }
+}
+
+/// A built-in model written once over dual numbers. `rhs` and `outputs` are called with
+/// `D = f64` for values and `D = Dual64` for exact directional derivatives.
+pub trait Equations: Send + Sync + 'static {
+    fn info(&self) -> &ModelInfo;
+
+    fn rhs<D: DualNum<f64> + Copy>(&self, t: f64, x: &[D], p: &[D], dx: &mut [D]);
+
+    /// The outputs beyond the states, in the order of `info().outputs`.
+    fn outputs<D: DualNum<f64> + Copy>(&self, t: f64, x: &[D], p: &[D], y: &mut [D]);
+
+    fn sparsity(&self) -> Sparsity {
+        Sparsity::Dense
+    }
+
+    fn breakpoints(&self, _p: &[f64]) -> Vec<f64> {
+        Vec::new()
+    }
+}
+
+/// Adapter: any [`Equations`] is a [`Model`], with derivatives by forward-mode AD.
+pub struct BuiltIn<E: Equations>(pub E);
+
+impl<E: Equations> BuiltIn<E> {
+    pub fn boxed(e: E) -> Box<dyn Model> {
+        Box::new(BuiltIn(e))
+    }
+}
+
+fn seed(values: &[f64], directions: &[f64]) -> Vec<Dual64> {
+    values.iter().zip(directions).map(|(&v, &d)| Dual64::new(v, d)).collect()
+}
+
+fn constant(values: &[f64]) -> Vec<Dual64> {
+    values.iter().map(|&v| Dual64::from_re(v)).collect()
+}
+
+impl<E: Equations> Model for BuiltIn<E> {
+    fn info(&self) -> &ModelInfo {
+        self.0.info()
+    }
+
+    fn rhs(&self, t: f64, x: &[f64], p: &[f64], dx: &mut [f64]) {
+        self.0.rhs(t, x, p, dx)
+    }
+
+    fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+        let xd = seed(x, vx);
+        let pd = seed(p, vp);
+        let mut out = vec![Dual64::from_re(0.0); x.len()];
+        self.0.rhs(t, &xd, &pd, &mut out);
+        for (i, o) in out.iter().enumerate() {
+            f[i] = o.re;
+            df[i] = o.eps;
+        }
+    }
+
+    fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
+        let n = x.len();
+        let pd = constant(p);
+        let mut out = vec![Dual64::from_re(0.0); n];
+        // Columns that share no row can be seeded together (Curtis-Powell-Reid): for a band of
+        // width lower + upper + 1, columns j and j + width never touch the same row, so a banded
+        // Jacobian costs `width` evaluations whatever n is.
+        let (colours, lower, upper) = match self.0.sparsity() {
+            Sparsity::Dense => (n, n, n),
+            Sparsity::Banded { lower, upper } => ((lower + upper + 1).min(n), lower, upper),
+        };
+        for c in 0..colours {
+            let xd: Vec<Dual64> = x
+                .iter()
+                .enumerate()
+                .map(|(j, &v)| if j % colours == c { Dual64::new(v, 1.0) } else { Dual64::from_re(v) })
+                .collect();
+            self.0.rhs(t, &xd, &pd, &mut out);
+            for (j, _) in x.iter().enumerate().filter(|(j, _)| j % colours == c) {
+                let rows = j.saturating_sub(upper)..(j + lower + 1).min(n);
+                for i in rows {
+                    set(i, j, out[i].eps);
+                }
+            }
+        }
+    }
+
+    fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
+        let xd = constant(x);
+        let mut out = vec![Dual64::from_re(0.0); x.len()];
+        for k in 0..p.len() {
+            let pd: Vec<Dual64> =
+                p.iter().enumerate().map(|(j, &v)| Dual64::new(v, if j == k { 1.0 } else { 0.0 })).collect();
+            self.0.rhs(t, &xd, &pd, &mut out);
+            for (i, o) in out.iter().enumerate() {
+                set(i, k, o.eps);
+            }
+        }
+    }
+
+    fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]) {
+        let n = x.len();
+        y[..n].copy_from_slice(x);
+        self.0.outputs(t, x, p, &mut y[n..]);
+    }
+
+    fn outputs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], y: &mut [f64], dy: &mut [f64]) {
+        let n = x.len();
+        y[..n].copy_from_slice(x);
+        dy[..n].copy_from_slice(vx);
+        let xd = seed(x, vx);
+        let pd = seed(p, vp);
+        let mut out = vec![Dual64::from_re(0.0); y.len() - n];
+        self.0.outputs(t, &xd, &pd, &mut out);
+        for (i, o) in out.iter().enumerate() {
+            y[n + i] = o.re;
+            dy[n + i] = o.eps;
+        }
+    }
+
+    fn sparsity(&self) -> Sparsity {
+        self.0.sparsity()
+    }
+
+    fn breakpoints(&self, p: &[f64]) -> Vec<f64> {
+        self.0.breakpoints(p)
+    }
+}
+
+/// Reads a model's options and constants from what a problem file gave, rejecting unknown names
+/// and bad values; every model's `build` goes through it so the messages are uniform.
+pub struct Settings<'a> {
+    kind: &'static str,
+    options: &'a Options,
+    constants: &'a Constants,
+}
+
+impl<'a> Settings<'a> {
+    pub fn new(kind: &'static str, options: &'a Options, constants: &'a Constants) -> Self {
+        Settings { kind, options, constants }
+    }
+
+    /// Checks that every given option is among `specs`.
+    pub fn check_options(&self, specs: &[OptionSpec]) -> Result<(), ModelError> {
+        for name in self.options.keys() {
+            if !specs.iter().any(|s| s.name == name) {
+                return Err(ModelError::UnknownOption {
+                    kind: self.kind.to_string(),
+                    name: name.clone(),
+                    known: names_or_none(specs.iter().map(|s| s.name)),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The value of a choice option (its default when not given).
+    pub fn choice(&self, spec: &OptionSpec) -> Result<&'static str, ModelError> {
+        let OptionKind::Choice(choices) = &spec.kind else { unreachable!("{} is not a choice", spec.name) };
+        let bad = |message: String| ModelError::BadOption { kind: self.kind.to_string(), name: spec.name.to_string(), message };
+        match self.options.get(spec.name).unwrap_or(&spec.default) {
+            OptionValue::Text(s) => choices
+                .iter()
+                .copied()
+                .find(|c| c == s)
+                .ok_or_else(|| bad(format!("\"{s}\" is not one of {}", quoted(choices)))),
+            OptionValue::Integer(i) => Err(bad(format!("expected one of {}, got the number {i}", quoted(choices)))),
+        }
+    }
+
+    /// The value of an integer option (its default when not given).
+    pub fn integer(&self, spec: &OptionSpec) -> Result<i64, ModelError> {
+        let OptionKind::Integer { min } = spec.kind else { unreachable!("{} is not an integer", spec.name) };
+        let bad = |message: String| ModelError::BadOption { kind: self.kind.to_string(), name: spec.name.to_string(), message };
+        match self.options.get(spec.name).unwrap_or(&spec.default) {
+            OptionValue::Integer(i) if *i >= min => Ok(*i),
+            OptionValue::Integer(i) => Err(bad(format!("must be an integer >= {min}, got {i}"))),
+            OptionValue::Text(s) => Err(bad(format!("must be an integer >= {min}, got \"{s}\""))),
+        }
+    }
+
+    /// The constants' values: defaults from `specs`, overridden by the problem's, in spec order.
+    pub fn constants(&self, specs: &[Quantity]) -> Result<Vec<f64>, ModelError> {
+        for (name, &value) in self.constants {
+            if !specs.iter().any(|s| &s.name == name) {
+                return Err(ModelError::UnknownConstant {
+                    kind: self.kind.to_string(),
+                    name: name.clone(),
+                    known: names_or_none(specs.iter().map(|s| s.name.as_str())),
+                });
+            }
+            if !value.is_finite() {
+                return Err(ModelError::BadConstant { kind: self.kind.to_string(), name: name.clone(), value });
+            }
+        }
+        Ok(specs.iter().map(|s| self.constants.get(&s.name).copied().unwrap_or(s.default)).collect())
+    }
+}
+
+fn quoted(choices: &[&str]) -> String {
+    choices.iter().map(|c| format!("\"{c}\"")).collect::<Vec<_>>().join(", ")
+}
+
+fn names_or_none<'s>(names: impl Iterator<Item = &'s str>) -> String {
+    let v: Vec<&str> = names.collect();
+    if v.is_empty() { "none".to_string() } else { v.join(", ") }
+}
+
+/// Test support shared by the model files: central finite differences of a [`Model`]'s rhs and
+/// outputs against its AD derivatives.
+#[cfg(test)]
+pub(crate) mod fd {
+    use super::Model;
+
+    /// Largest relative difference between AD and central differences, over the state and the
+    /// parameter Jacobians of the rhs and of the outputs, at (t, x, p). Entries are compared as
+    /// |ad - fd| / (|ad| + scale), `scale` the size of the row, so tiny entries beside large ones
+    /// are not judged on their own.
+    pub fn max_rel_error(model: &dyn Model, t: f64, x: &[f64], p: &[f64]) -> f64 {
+        let n = x.len();
+        let np = p.len();
+        let no = model.info().n_outputs();
+        let mut jx = vec![vec![0.0; n]; n];
+        model.jacobian_x(t, x, p, &mut |i, j, v| jx[i][j] = v);
+        let mut jp = vec![vec![0.0; np]; n];
+        model.jacobian_p(t, x, p, &mut |i, j, v| jp[i][j] = v);
+        let mut worst: f64 = 0.0;
+        let mut f = vec![0.0; n];
+        let mut df = vec![0.0; n];
+        let mut y = vec![0.0; no];
+        let mut dy = vec![0.0; no];
+        // Directions: each state, then each parameter.
+        for k in 0..n + np {
+            let mut vx = vec![0.0; n];
+            let mut vp = vec![0.0; np];
+            if k < n { vx[k] = 1.0 } else { vp[k - n] = 1.0 }
+            let step = |v: f64| 1e-6 * v.abs().max(1e-3);
+            let h = if k < n { step(x[k]) } else { step(p[k - n]) };
+            let shifted = |s: f64| {
+                let xs: Vec<f64> = x.iter().zip(&vx).map(|(a, d)| a + s * h * d).collect();
+                let ps: Vec<f64> = p.iter().zip(&vp).map(|(a, d)| a + s * h * d).collect();
+                let mut f = vec![0.0; n];
+                let mut y = vec![0.0; no];
+                model.rhs(t, &xs, &ps, &mut f);
+                model.outputs(t, &xs, &ps, &mut y);
+                (f, y)
+            };
+            let (fp, yp) = shifted(1.0);
+            let (fm, ym) = shifted(-1.0);
+            model.rhs_jvp(t, x, p, &vx, &vp, &mut f, &mut df);
+            model.outputs_jvp(t, x, p, &vx, &vp, &mut y, &mut dy);
+            for i in 0..n {
+                let fd = (fp[i] - fm[i]) / (2.0 * h);
+                let column = if k < n { jx[i][k] } else { jp[i][k - n] };
+                let scale = f[i].abs().max(1e-12) / h.max(1e-12) * 1e-9;
+                for ad in [df[i], column] {
+                    worst = worst.max((ad - fd).abs() / (ad.abs() + fd.abs() + scale));
+                }
+            }
+            for i in 0..no {
+                let fd = (yp[i] - ym[i]) / (2.0 * h);
+                let scale = y[i].abs().max(1e-12) / h.max(1e-12) * 1e-9;
+                worst = worst.max((dy[i] - fd).abs() / (dy[i].abs() + fd.abs() + scale));
+            }
+        }
+        worst
+    }
+}
