@@ -1,7 +1,9 @@
 //! `rc_circuit` (MODELS.md section 6): a capacitor charged through a resistor from a constant
 //! source. Its closed-form solution makes it the integrators' accuracy test.
 //!
-//!     Vc' = (V0 - Vc) / (R C),   Vc(t) = V0 + (Vc(0) - V0) exp(-t / (R C))
+//! ```text
+//! Vc' = (V0 - Vc) / (R C),   Vc(t) = V0 + (Vc(0) - V0) exp(-t / (R C))
+//! ```
 
 use num_dual::DualNum;
 
