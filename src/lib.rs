@@ -6,3 +6,5 @@
 
 pub mod model;
 pub mod ode;
+pub mod problem;
+pub mod report;

@@ -1,0 +1,876 @@
+//! Problem files: what to fit, to which data, how (SPEC.md, "Problem file (TOML)", "Data files
+//! (CSV)"). [`Problem::load`] reads the TOML (schema in [`schema`]), builds the model, checks
+//! every value against it and reads the data, so that the rest of `ident` receives a problem in
+//! which every name resolves and every number is usable. Anything wrong is a [`ProblemError`]
+//! of one line naming the file and the key, or the data file's row and column.
+
+mod constraints;
+mod data;
+mod error;
+mod schema;
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Component, Path, PathBuf};
+
+use serde::Deserialize;
+
+pub use constraints::LinearInequality;
+pub use error::ProblemError;
+
+use crate::model::{self, Constants, Model, ModelError, ModelInfo, OptionValue, Options};
+use crate::ode::Method;
+use schema::{RawExperiment, RawObservable, RawParameter, RawProblem};
+
+/// Defaults of SPEC.md's `[solver]` and `[fit]` tables.
+pub const DEFAULT_RTOL: f64 = 1e-8;
+pub const DEFAULT_ATOL: f64 = 1e-10;
+/// Huber's threshold in units of sigma: 95% efficiency at the Gaussian (Huber 1964).
+pub const DEFAULT_HUBER_DELTA: f64 = 1.345;
+pub const DEFAULT_STARTS: usize = 10;
+pub const DEFAULT_SEED: u64 = 1;
+pub const DEFAULT_MAX_ITER: usize = 200;
+/// The time column of a data file when an experiment does not name one.
+pub const DEFAULT_TIME_COLUMN: &str = "t";
+/// A `times = { stop, step }` grid larger than this is surely a typo in `step`, and would
+/// exhaust memory before failing.
+pub const MAX_GRID_SAMPLES: usize = 1_000_000;
+
+/// A validated problem: every name resolved against the model, every number checked.
+#[derive(Debug)]
+pub struct Problem {
+    pub name: String,
+    /// The file's `title`, else its `name`.
+    pub title: String,
+    /// The problem file's path as given.
+    pub path: PathBuf,
+    pub model_kind: String,
+    pub options: Options,
+    pub constants: Constants,
+    /// Of the model built with the problem-level options and constants.
+    pub info: ModelInfo,
+    /// The `[[parameters]]` entries in file order (then those added by [`Problem::set_value`]).
+    pub parameters: Vec<Parameter>,
+    pub constraints: Vec<Constraint>,
+    pub experiments: Vec<Experiment>,
+    pub solver: SolverSettings,
+    pub fit: FitSettings,
+    /// Sorted by name.
+    pub expect: Vec<Expectation>,
+    /// `[report] out`, resolved against the problem file's folder.
+    pub report_out: Option<PathBuf>,
+}
+
+/// What a listed parameter sets: a model parameter or a state's initial value (`x0.<state>`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Target {
+    /// Index into `info.parameters`.
+    Parameter(usize),
+    /// Index into `info.states`.
+    InitialState(usize),
+}
+
+/// The scale the optimiser works in: natural units, or log10 of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Scale {
+    Lin,
+    Log,
+}
+
+impl Scale {
+    pub fn name(self) -> &'static str {
+        match self {
+            Scale::Lin => "lin",
+            Scale::Log => "log",
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    pub name: String,
+    pub target: Target,
+    pub initial: f64,
+    pub lower: Option<f64>,
+    pub upper: Option<f64>,
+    pub scale: Scale,
+    pub estimate: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sense {
+    /// sum >= rhs
+    Ge,
+    /// sum <= rhs
+    Le,
+}
+
+/// `sum of coefficient * parameter (>= | <=) rhs`, in natural units; every name is a listed
+/// parameter and appears once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constraint {
+    pub expr: String,
+    pub terms: Vec<(String, f64)>,
+    pub sense: Sense,
+    pub rhs: f64,
+}
+
+pub struct Experiment {
+    pub name: String,
+    /// Built with the problem's constants overridden by the experiment's.
+    pub model: Box<dyn Model>,
+    pub t0: f64,
+    /// The full initial state: model defaults, overridden by every listed `x0.*` parameter's
+    /// `initial`, overridden by the experiment's own `x0`.
+    pub x0: Vec<f64>,
+    /// The states this experiment fixes in its own `x0`; an estimated `x0.*` parameter does not
+    /// act on them.
+    pub x0_own: Vec<bool>,
+    /// The data's time column, or the `times` grid.
+    pub times: Vec<f64>,
+    /// Resolved against the problem file's folder; None for a `times` grid.
+    pub data_file: Option<PathBuf>,
+    /// The name of the time column (`time`, default "t"): simulated data is written under it.
+    pub time_column: String,
+    pub observables: Vec<Observable>,
+}
+
+impl std::fmt::Debug for Experiment {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Experiment")
+            .field("name", &self.name)
+            .field("model", &self.model.info().kind)
+            .field("t0", &self.t0)
+            .field("x0", &self.x0)
+            .field("x0_own", &self.x0_own)
+            .field("times", &self.times.len())
+            .field("data_file", &self.data_file)
+            .field("observables", &self.observables)
+            .finish()
+    }
+}
+
+/// The noise standard deviation of an observable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sigma {
+    Fixed(f64),
+    /// A maximum-likelihood parameter `sigma.<output>`, shared by every experiment observing
+    /// that output.
+    Estimate,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Observable {
+    pub output: String,
+    /// Index among the model's outputs (states first), as `ModelInfo::output_index`.
+    pub output_index: usize,
+    pub column: String,
+    pub sigma: Sigma,
+    /// Aligned with the experiment's times; NaN where the cell was empty or NaN, and
+    /// everywhere for an experiment without data.
+    pub values: Vec<f64>,
+    /// The empty or NaN cells of the column.
+    pub skipped: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntegratorChoice {
+    /// Chosen by the stiffness analysis.
+    Auto,
+    Method(Method),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolverSettings {
+    pub integrator: IntegratorChoice,
+    pub rtol: f64,
+    pub atol: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Loss {
+    L2,
+    L1,
+    Huber,
+}
+
+impl Loss {
+    pub fn name(self) -> &'static str {
+        match self {
+            Loss::L2 => "l2",
+            Loss::L1 => "l1",
+            Loss::Huber => "huber",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GradientKind {
+    Forward,
+    Adjoint,
+    Fd,
+}
+
+impl GradientKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            GradientKind::Forward => "forward",
+            GradientKind::Adjoint => "adjoint",
+            GradientKind::Fd => "fd",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<GradientKind> {
+        [GradientKind::Forward, GradientKind::Adjoint, GradientKind::Fd].into_iter().find(|g| g.name() == name)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FitSettings {
+    pub loss: Loss,
+    pub huber_delta: f64,
+    pub gradient: GradientKind,
+    pub starts: usize,
+    pub seed: u64,
+    pub max_iter: usize,
+}
+
+/// A regression target of `ident check`: an estimated parameter or `sigma.<output>`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expectation {
+    pub name: String,
+    pub value: f64,
+    pub rtol: Option<f64>,
+    pub atol: Option<f64>,
+}
+
+impl Problem {
+    /// Reads, validates and loads the problem file `path` and the data it names.
+    pub fn load(path: &Path) -> Result<Problem, ProblemError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ProblemError::read(path, &e))?;
+        Problem::from_toml(path, &text)
+    }
+
+    /// As [`Problem::load`] for a file's text; `path` names it in messages and anchors the
+    /// relative paths inside it.
+    pub fn from_toml(path: &Path, text: &str) -> Result<Problem, ProblemError> {
+        let raw: RawProblem = toml::from_str(text).map_err(|e| ProblemError::toml(path, text, &e))?;
+        Loader { path, dir: path.parent().unwrap_or(Path::new("")) }.problem(raw)
+    }
+
+    /// The model parameters: defaults, with each listed parameter's `initial`.
+    pub fn parameter_values(&self) -> Vec<f64> {
+        let mut p = self.info.default_parameters();
+        for q in &self.parameters {
+            if let Target::Parameter(i) = q.target {
+                p[i] = q.initial;
+            }
+        }
+        p
+    }
+
+    /// `--set NAME=VALUE`: moves the `initial` of a listed parameter, or fixes an unlisted model
+    /// parameter or `x0.<state>` (appended to `parameters`, not estimated). Bounds are not
+    /// enforced: a simulation may go where a fit may not. An `x0.*` value reaches the
+    /// experiments that do not fix that state in their own `x0`, as a listed one does.
+    pub fn set_value(&mut self, name: &str, value: f64) -> Result<(), ProblemError> {
+        let set_error = |message: String| ProblemError::Set { name: format!("{name:?}"), message };
+        if !value.is_finite() {
+            return Err(set_error(format!("the value {value} is not finite")));
+        }
+        let target = target_of(&self.info, name).map_err(set_error)?;
+        match self.parameters.iter_mut().find(|q| q.name == name) {
+            Some(q) => q.initial = value,
+            None => self.parameters.push(Parameter {
+                name: name.to_string(),
+                target,
+                initial: value,
+                lower: None,
+                upper: None,
+                scale: Scale::Lin,
+                estimate: false,
+            }),
+        }
+        if let Target::InitialState(i) = target {
+            for e in self.experiments.iter_mut().filter(|e| !e.x0_own[i]) {
+                e.x0[i] = value;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn estimated(&self) -> Vec<&Parameter> {
+        self.parameters.iter().filter(|q| q.estimate).collect()
+    }
+
+    /// The outputs whose sigma is estimated (each is one `sigma.<output>` parameter), sorted.
+    pub fn estimated_sigmas(&self) -> Vec<&str> {
+        let set: BTreeSet<&str> = self
+            .experiments
+            .iter()
+            .flat_map(|e| &e.observables)
+            .filter(|o| o.sigma == Sigma::Estimate)
+            .map(|o| o.output.as_str())
+            .collect();
+        set.into_iter().collect()
+    }
+
+    /// Fitting needs data in every experiment, and more finite observations than estimated
+    /// quantities (parameters plus estimated noise levels): with n <= k the residuals can be
+    /// fitted exactly, the covariance is undefined and AICc divides by n - k - 1 <= 0.
+    pub fn require_data(&self) -> Result<(), ProblemError> {
+        if let Some(e) = self.experiments.iter().find(|e| e.data_file.is_none()) {
+            return Err(ProblemError::invalid(
+                &self.path,
+                format!("[[experiments]] {:?}", e.name),
+                "has no data (only `times`): fitting needs a `data` file for every experiment",
+            ));
+        }
+        let n_estimated = self.estimated().len() + self.estimated_sigmas().len();
+        let n_data = self.n_data();
+        if n_data <= n_estimated {
+            return Err(ProblemError::TooFewData { path: self.path.clone(), n_data, n_estimated });
+        }
+        Ok(())
+    }
+
+    /// The finite observations, which are the ones the objective uses.
+    pub fn n_data(&self) -> usize {
+        self.experiments.iter().flat_map(|e| &e.observables).map(|o| o.values.iter().filter(|v| v.is_finite()).count()).sum()
+    }
+
+    /// The empty or NaN data cells, over all observables.
+    pub fn n_skipped(&self) -> usize {
+        self.experiments.iter().flat_map(|e| &e.observables).map(|o| o.skipped).sum()
+    }
+}
+
+/// What `name` of a `[[parameters]]` entry or `--set` refers to.
+fn target_of(info: &ModelInfo, name: &str) -> Result<Target, String> {
+    if let Some(state) = name.strip_prefix("x0.") {
+        return info.state_index(state).map(Target::InitialState).ok_or_else(|| {
+            format!("model {} has no state {state:?} (states: {})", info.kind, list(info.states.iter().map(|q| &q.name)))
+        });
+    }
+    info.parameter_index(name).map(Target::Parameter).ok_or_else(|| {
+        format!(
+            "model {} has no parameter {name:?} (parameters: {}; a state's initial value is \"x0.<state>\")",
+            info.kind,
+            list(info.parameters.iter().map(|q| &q.name))
+        )
+    })
+}
+
+fn list<S: AsRef<str>>(names: impl Iterator<Item = S>) -> String {
+    let v: Vec<String> = names.map(|n| n.as_ref().to_string()).collect();
+    if v.is_empty() {
+        "none".to_string()
+    } else {
+        v.join(", ")
+    }
+}
+
+/// Names that become file names (`reports/<name>`, `FILE_<experiment>.csv`): no separators,
+/// no control characters, nothing that climbs out of a folder.
+fn check_file_name(name: &str) -> Result<(), String> {
+    if name.is_empty() {
+        return Err("must not be empty".to_string());
+    }
+    if name == "." || name == ".." || name.chars().any(|c| !(c.is_alphanumeric() || "_-.+".contains(c))) {
+        return Err(format!("{name:?} must consist of letters, digits and _ - . + (it names files)"));
+    }
+    Ok(())
+}
+
+/// A path for messages: `problems/../datasets/x.csv` shown as `datasets/x.csv`. Lexical only,
+/// for display; the path that is opened is the joined one.
+fn tidy(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for part in path.components() {
+        match part {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.components().next_back(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            other => out.push(other.as_os_str()),
+        }
+    }
+    if out.as_os_str().is_empty() {
+        PathBuf::from(".")
+    } else {
+        out
+    }
+}
+
+/// Validation of a parsed file, with the file's path for messages and its folder for the paths
+/// inside it.
+struct Loader<'a> {
+    path: &'a Path,
+    dir: &'a Path,
+}
+
+impl Loader<'_> {
+    fn invalid(&self, key: impl Into<String>, message: impl Into<String>) -> ProblemError {
+        ProblemError::invalid(self.path, key, message)
+    }
+
+    /// TOML accepts `nan` and `inf`; no number of a problem may be either.
+    fn finite(&self, key: impl Fn() -> String, value: f64) -> Result<f64, ProblemError> {
+        if value.is_finite() {
+            Ok(value)
+        } else {
+            Err(self.invalid(key(), format!("{value} is not a finite number")))
+        }
+    }
+
+    fn problem(&self, raw: RawProblem) -> Result<Problem, ProblemError> {
+        check_file_name(&raw.name).map_err(|m| self.invalid("name", m))?;
+        let title = raw.title.unwrap_or_else(|| raw.name.clone());
+        if raw.model.kind.is_empty() {
+            return Err(self.invalid("model.kind", "must name a model (see `ident models`)"));
+        }
+        let options = self.options(raw.model.options)?;
+        let constants = self.constants("model.constants", raw.model.constants)?;
+        let model = model::build(&raw.model.kind, &options, &constants).map_err(|e| {
+            let key = match e {
+                ModelError::UnknownKind(_) => "model.kind",
+                ModelError::UnknownOption { .. } | ModelError::BadOption { .. } => "model.options",
+                ModelError::UnknownConstant { .. } | ModelError::BadConstant { .. } => "model.constants",
+            };
+            self.invalid(key, e.to_string())
+        })?;
+        let info = model.info().clone();
+
+        let parameters = self.parameters(&info, raw.parameters)?;
+        let constraints = self.constraints(&parameters, raw.constraints)?;
+        let experiments = self.experiments(&raw.model.kind, &options, &constants, &parameters, raw.experiments)?;
+        let solver = self.solver(raw.solver)?;
+        let fit = self.fit(raw.fit)?;
+        let report_out = match raw.report.and_then(|r| r.out) {
+            Some(out) if out.is_empty() => return Err(self.invalid("report.out", "must not be empty")),
+            Some(out) => Some(self.dir.join(out)),
+            None => None,
+        };
+        let mut problem = Problem {
+            name: raw.name,
+            title,
+            path: self.path.to_path_buf(),
+            model_kind: raw.model.kind,
+            options,
+            constants,
+            info,
+            parameters,
+            constraints,
+            experiments,
+            solver,
+            fit,
+            expect: Vec::new(),
+            report_out,
+        };
+        problem.expect = self.expectations(&problem, raw.expect)?;
+        Ok(problem)
+    }
+
+    fn options(&self, raw: BTreeMap<String, toml::Value>) -> Result<Options, ProblemError> {
+        raw.into_iter()
+            .map(|(name, value)| {
+                let value = match value {
+                    toml::Value::String(s) => OptionValue::Text(s),
+                    toml::Value::Integer(i) => OptionValue::Integer(i),
+                    other => {
+                        return Err(self.invalid(
+                            format!("model.options.{name:?}"),
+                            format!("must be a string or an integer, got a {}", other.type_str()),
+                        ))
+                    }
+                };
+                Ok((name, value))
+            })
+            .collect()
+    }
+
+    fn constants(&self, key: &str, raw: BTreeMap<String, f64>) -> Result<Constants, ProblemError> {
+        for (name, &value) in &raw {
+            self.finite(|| format!("{key}.{name:?}"), value)?;
+        }
+        Ok(raw)
+    }
+
+    fn parameters(&self, info: &ModelInfo, raw: Vec<RawParameter>) -> Result<Vec<Parameter>, ProblemError> {
+        let mut out: Vec<Parameter> = Vec::with_capacity(raw.len());
+        for (entry, r) in raw.into_iter().enumerate() {
+            let key = format!("[[parameters]] {:?}", r.name);
+            if r.name.is_empty() {
+                return Err(self.invalid(format!("[[parameters]] entry {}", entry + 1), "name must not be empty"));
+            }
+            if out.iter().any(|q| q.name == r.name) {
+                return Err(self.invalid(&key, "is listed twice"));
+            }
+            let target = target_of(info, &r.name).map_err(|m| self.invalid(&key, m))?;
+            let default = match target {
+                Target::Parameter(i) => info.parameters[i].default,
+                Target::InitialState(i) => info.states[i].default,
+            };
+            let initial = self.finite(|| format!("{key}: initial"), r.initial.unwrap_or(default))?;
+            let lower = r.lower.map(|v| self.finite(|| format!("{key}: lower"), v)).transpose()?;
+            let upper = r.upper.map(|v| self.finite(|| format!("{key}: upper"), v)).transpose()?;
+            let estimate = r.estimate.unwrap_or(true);
+            let scale = r.scale.unwrap_or(Scale::Lin);
+            if estimate && (lower.is_none() || upper.is_none()) {
+                let missing = match (lower, upper) {
+                    (None, None) => "lower and upper",
+                    (None, _) => "lower",
+                    _ => "upper",
+                };
+                return Err(self.invalid(
+                    &key,
+                    format!("an estimated parameter needs bounds: {missing} missing (or set estimate = false)"),
+                ));
+            }
+            if let (Some(lo), Some(up)) = (lower, upper) {
+                if lo >= up {
+                    return Err(self.invalid(&key, format!("lower = {lo} must be below upper = {up}")));
+                }
+            }
+            if lower.is_some_and(|lo| initial < lo) || upper.is_some_and(|up| initial > up) {
+                let bound = |b: Option<f64>| b.map_or("-".to_string(), |v| v.to_string());
+                return Err(self.invalid(
+                    &key,
+                    format!("initial = {initial} is outside the bounds [{}, {}]", bound(lower), bound(upper)),
+                ));
+            }
+            if scale == Scale::Log {
+                // log10 of the parameter must exist over the whole box the optimiser searches.
+                match lower {
+                    Some(lo) if lo <= 0.0 => {
+                        return Err(self.invalid(&key, format!("scale = \"log\" needs lower > 0, got lower = {lo}")))
+                    }
+                    None if initial <= 0.0 => {
+                        return Err(self.invalid(&key, format!("scale = \"log\" needs a positive value, got initial = {initial}")))
+                    }
+                    _ => {}
+                }
+            }
+            out.push(Parameter { name: r.name, target, initial, lower, upper, scale, estimate });
+        }
+        Ok(out)
+    }
+
+    fn constraints(&self, parameters: &[Parameter], raw: Vec<schema::RawConstraint>) -> Result<Vec<Constraint>, ProblemError> {
+        raw.into_iter()
+            .map(|r| {
+                let key = format!("[[constraints]] {:?}", r.expr);
+                let parsed = constraints::parse(&r.expr).map_err(|m| self.invalid(&key, m))?;
+                for (name, _) in &parsed.terms {
+                    if !parameters.iter().any(|q| &q.name == name) {
+                        return Err(self.invalid(
+                            &key,
+                            format!(
+                                "{name:?} is not a listed parameter (listed: {})",
+                                list(parameters.iter().map(|q| &q.name))
+                            ),
+                        ));
+                    }
+                }
+                Ok(Constraint { expr: r.expr, terms: parsed.terms, sense: parsed.sense, rhs: parsed.rhs })
+            })
+            .collect()
+    }
+
+    fn experiments(
+        &self,
+        kind: &str,
+        options: &Options,
+        constants: &Constants,
+        parameters: &[Parameter],
+        raw: Vec<RawExperiment>,
+    ) -> Result<Vec<Experiment>, ProblemError> {
+        if raw.is_empty() {
+            return Err(self.invalid("experiments", "at least one [[experiments]] entry is needed"));
+        }
+        let mut out: Vec<Experiment> = Vec::with_capacity(raw.len());
+        for r in raw {
+            let key = format!("[[experiments]] {:?}", r.name);
+            check_file_name(&r.name).map_err(|m| self.invalid(&key, format!("name {m}")))?;
+            if out.iter().any(|e| e.name == r.name) {
+                return Err(self.invalid(&key, "the name is used twice"));
+            }
+            out.push(self.experiment(&key, kind, options, constants, parameters, r)?);
+        }
+        Ok(out)
+    }
+
+    fn experiment(
+        &self,
+        key: &str,
+        kind: &str,
+        options: &Options,
+        constants: &Constants,
+        parameters: &[Parameter],
+        r: RawExperiment,
+    ) -> Result<Experiment, ProblemError> {
+        let t0 = self.finite(|| format!("{key}: t0"), r.t0.unwrap_or(0.0))?;
+        let own = self.constants(&format!("{key}: constants"), r.constants)?;
+        let mut merged = constants.clone();
+        merged.extend(own);
+        let model = model::build(kind, options, &merged).map_err(|e| self.invalid(format!("{key}: constants"), e.to_string()))?;
+        let info = model.info();
+
+        let mut x0 = info.default_x0();
+        for q in parameters {
+            if let Target::InitialState(i) = q.target {
+                x0[i] = q.initial;
+            }
+        }
+        let mut x0_own = vec![false; x0.len()];
+        for (state, &value) in &r.x0 {
+            let i = info.state_index(state).ok_or_else(|| {
+                self.invalid(
+                    format!("{key}: x0.{state:?}"),
+                    format!("model {} has no state {state:?} (states: {})", info.kind, list(info.states.iter().map(|q| &q.name))),
+                )
+            })?;
+            x0[i] = self.finite(|| format!("{key}: x0.{state:?}"), value)?;
+            x0_own[i] = true;
+        }
+
+        if r.observables.is_empty() {
+            return Err(self.invalid(key, "has no [[experiments.observables]]: nothing would be compared or written"));
+        }
+        let mut observables = Vec::with_capacity(r.observables.len());
+        for o in r.observables {
+            let observable = self.observable(key, info, o)?;
+            if observables.iter().any(|p: &Observable| p.output == observable.output && p.column == observable.column) {
+                return Err(self.invalid(
+                    format!("{key}: observable {:?}", observable.output),
+                    format!("output {:?} from column {:?} is listed twice", observable.output, observable.column),
+                ));
+            }
+            observables.push(observable);
+        }
+
+        let time_column = r.time.clone().unwrap_or_else(|| DEFAULT_TIME_COLUMN.to_string());
+        let (times, data_file) = match (r.data, r.times) {
+            (Some(_), Some(_)) => return Err(self.invalid(key, "give `data` or `times`, not both")),
+            (None, None) => {
+                return Err(self.invalid(key, "needs `data` (a CSV file) or `times = { stop = .., step = .. }`"))
+            }
+            (None, Some(grid)) => {
+                if r.time.is_some() {
+                    return Err(self.invalid(format!("{key}: time"), "names a data column, but the experiment has no `data`"));
+                }
+                (self.grid(key, t0, grid)?, None)
+            }
+            (Some(data), None) => {
+                if data.is_empty() {
+                    return Err(self.invalid(format!("{key}: data"), "must not be empty"));
+                }
+                let file = self.dir.join(&data);
+                let shown = tidy(&file);
+                let bytes = std::fs::read(&file).map_err(|e| {
+                    self.invalid(
+                        format!("{key}: data {data:?}"),
+                        format!("cannot read {}: {}", shown.display(), error::one_line(&e.to_string())),
+                    )
+                })?;
+                let time = r.time.unwrap_or_else(|| DEFAULT_TIME_COLUMN.to_string());
+                let columns: Vec<&str> = observables.iter().map(|o| o.column.as_str()).collect();
+                let needed_by = format!("experiment {:?} of {}", r.name, self.path.display());
+                let table = data::parse(&shown, bytes, &time, &columns, t0, &needed_by)?;
+                for (o, column) in observables.iter_mut().zip(table.columns) {
+                    o.values = column.values;
+                    o.skipped = column.skipped;
+                }
+                (table.times, Some(file))
+            }
+        };
+        for o in observables.iter_mut().filter(|o| o.values.is_empty()) {
+            o.values = vec![f64::NAN; times.len()];
+        }
+        Ok(Experiment { name: r.name, model, t0, x0, x0_own, times, data_file, time_column, observables })
+    }
+
+    /// An observable without its data (filled in once the file is read).
+    fn observable(&self, key: &str, info: &ModelInfo, o: RawObservable) -> Result<Observable, ProblemError> {
+        let key = format!("{key}: observable {:?}", o.output);
+        let output_index = info.output_index(&o.output).ok_or_else(|| {
+            self.invalid(&key, format!("model {} has no output {:?} (outputs: {})", info.kind, o.output, info.output_names().join(", ")))
+        })?;
+        let column = o.column.unwrap_or_else(|| o.output.clone());
+        if column.trim().is_empty() {
+            return Err(self.invalid(format!("{key}: column"), "must not be empty"));
+        }
+        let sigma = match o.sigma {
+            toml::Value::String(s) if s == "estimate" => Sigma::Estimate,
+            toml::Value::Float(v) if v.is_finite() && v > 0.0 => Sigma::Fixed(v),
+            toml::Value::Integer(i) if i > 0 => Sigma::Fixed(i as f64),
+            toml::Value::Float(v) => {
+                return Err(self.invalid(format!("{key}: sigma"), format!("must be a positive finite number or \"estimate\", got {v}")))
+            }
+            toml::Value::Integer(i) => {
+                return Err(self.invalid(format!("{key}: sigma"), format!("must be a positive finite number or \"estimate\", got {i}")))
+            }
+            toml::Value::String(s) => {
+                return Err(self.invalid(format!("{key}: sigma"), format!("must be a positive number or \"estimate\", got {s:?}")))
+            }
+            other => {
+                return Err(self.invalid(
+                    format!("{key}: sigma"),
+                    format!("must be a positive number or \"estimate\", got a {}", other.type_str()),
+                ))
+            }
+        };
+        Ok(Observable { output: o.output, output_index, column, sigma, values: Vec::new(), skipped: 0 })
+    }
+
+    /// `times = { start, stop, step }`: start (default t0), start + step, ... up to stop, which
+    /// is included when it lies on the grid up to rounding.
+    fn grid(&self, key: &str, t0: f64, grid: schema::RawTimes) -> Result<Vec<f64>, ProblemError> {
+        let start = self.finite(|| format!("{key}: times.start"), grid.start.unwrap_or(t0))?;
+        let stop = self.finite(|| format!("{key}: times.stop"), grid.stop)?;
+        let step = self.finite(|| format!("{key}: times.step"), grid.step)?;
+        if start < t0 {
+            return Err(self.invalid(format!("{key}: times.start"), format!("{start} is before t0 = {t0}")));
+        }
+        if step <= 0.0 {
+            return Err(self.invalid(format!("{key}: times.step"), format!("must be positive, got {step}")));
+        }
+        if stop <= start {
+            return Err(self.invalid(format!("{key}: times.stop"), format!("{stop} must be after the start {start}")));
+        }
+        // The relative 1e-9 keeps `stop` when (stop - start)/step is an integer up to rounding
+        // (30/0.1 = 299.99999999999994).
+        let intervals = ((stop - start) / step * (1.0 + 1e-9)).floor();
+        if intervals + 1.0 > MAX_GRID_SAMPLES as f64 {
+            return Err(self.invalid(
+                format!("{key}: times"),
+                format!("{} samples (at most {MAX_GRID_SAMPLES}): is `step` right?", intervals + 1.0),
+            ));
+        }
+        // Computed from the index, not by accumulation, so the last time does not drift.
+        let times: Vec<f64> = (0..=intervals as usize).map(|i| start + i as f64 * step).collect();
+        Ok(times)
+    }
+
+    fn solver(&self, raw: schema::RawSolver) -> Result<SolverSettings, ProblemError> {
+        let integrator = match raw.integrator.as_deref() {
+            None | Some("auto") => IntegratorChoice::Auto,
+            Some(name) => IntegratorChoice::Method(Method::from_name(name).ok_or_else(|| {
+                self.invalid(
+                    "solver.integrator",
+                    format!(
+                        "unknown integrator {name:?} (known: auto, {})",
+                        Method::ALL.iter().map(|m| m.name()).collect::<Vec<_>>().join(", ")
+                    ),
+                )
+            })?),
+        };
+        let rtol = self.finite(|| "solver.rtol".to_string(), raw.rtol.unwrap_or(DEFAULT_RTOL))?;
+        if !(rtol > 0.0 && rtol < 1.0) {
+            return Err(self.invalid("solver.rtol", format!("must lie in (0, 1), got {rtol}")));
+        }
+        let atol = self.finite(|| "solver.atol".to_string(), raw.atol.unwrap_or(DEFAULT_ATOL))?;
+        if atol <= 0.0 {
+            return Err(self.invalid("solver.atol", format!("must be positive, got {atol}")));
+        }
+        Ok(SolverSettings { integrator, rtol, atol })
+    }
+
+    fn fit(&self, raw: schema::RawFit) -> Result<FitSettings, ProblemError> {
+        let huber_delta = self.finite(|| "fit.huber_delta".to_string(), raw.huber_delta.unwrap_or(DEFAULT_HUBER_DELTA))?;
+        if huber_delta <= 0.0 {
+            return Err(self.invalid("fit.huber_delta", format!("must be positive, got {huber_delta}")));
+        }
+        let at_least = |key: &str, value: Option<i64>, min: i64, default: usize| -> Result<usize, ProblemError> {
+            match value {
+                None => Ok(default),
+                Some(v) if v >= min => usize::try_from(v).map_err(|_| self.invalid(key, format!("{v} is too large"))),
+                Some(v) => Err(self.invalid(key, format!("must be at least {min}, got {v}"))),
+            }
+        };
+        let starts = at_least("fit.starts", raw.starts, 1, DEFAULT_STARTS)?;
+        let max_iter = at_least("fit.max_iter", raw.max_iter, 1, DEFAULT_MAX_ITER)?;
+        let seed = match raw.seed {
+            None => DEFAULT_SEED,
+            Some(s) => u64::try_from(s).map_err(|_| self.invalid("fit.seed", format!("must be at least 0, got {s}")))?,
+        };
+        Ok(FitSettings {
+            loss: raw.loss.unwrap_or(Loss::L2),
+            huber_delta,
+            gradient: raw.gradient.unwrap_or(GradientKind::Forward),
+            starts,
+            seed,
+            max_iter,
+        })
+    }
+
+    fn expectations(
+        &self,
+        problem: &Problem,
+        raw: BTreeMap<String, schema::RawExpectation>,
+    ) -> Result<Vec<Expectation>, ProblemError> {
+        let sigmas = problem.estimated_sigmas();
+        let mut out = Vec::with_capacity(raw.len());
+        for (name, r) in raw {
+            let key = format!("[expect] {name:?}");
+            let known = match name.strip_prefix("sigma.") {
+                Some(output) if sigmas.contains(&output) => true,
+                _ => problem.parameters.iter().any(|q| q.estimate && q.name == name),
+            };
+            if !known {
+                let mut names: Vec<String> = problem.estimated().iter().map(|q| q.name.clone()).collect();
+                names.extend(sigmas.iter().map(|s| format!("sigma.{s}")));
+                return Err(self.invalid(&key, format!("is not an estimated quantity (estimated: {})", list(names.iter()))));
+            }
+            let value = self.finite(|| format!("{key}: value"), r.value)?;
+            let tolerance = |what: &str, t: Option<f64>| -> Result<Option<f64>, ProblemError> {
+                match t {
+                    Some(t) if !(t.is_finite() && t > 0.0) => {
+                        Err(self.invalid(format!("{key}: {what}"), format!("must be a positive finite number, got {t}")))
+                    }
+                    t => Ok(t),
+                }
+            };
+            let rtol = tolerance("rtol", r.rtol)?;
+            let atol = tolerance("atol", r.atol)?;
+            if rtol.is_none() && atol.is_none() {
+                return Err(self.invalid(&key, "needs rtol or atol (or both)"));
+            }
+            out.push(Expectation { name, value, rtol, atol });
+        }
+        Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tidy_removes_parent_steps_lexically() {
+        assert_eq!(tidy(Path::new("problems/../datasets/x.csv")), PathBuf::from("datasets/x.csv"));
+        assert_eq!(tidy(Path::new("./a/./b.csv")), PathBuf::from("a/b.csv"));
+        assert_eq!(tidy(Path::new("../x.csv")), PathBuf::from("../x.csv"));
+        assert_eq!(tidy(Path::new("a/..")), PathBuf::from("."));
+    }
+
+    #[test]
+    fn file_names_cannot_leave_their_folder() {
+        for bad in ["", ".", "..", "a/b", "a\\b", "a b", "x\n"] {
+            assert!(check_file_name(bad).is_err(), "{bad:?}");
+        }
+        for good in ["ex4", "ex4.v2", "step-1_a", "a+b"] {
+            assert!(check_file_name(good).is_ok(), "{good:?}");
+        }
+    }
+
+    #[test]
+    fn gradient_names_round_trip() {
+        for g in [GradientKind::Forward, GradientKind::Adjoint, GradientKind::Fd] {
+            assert_eq!(GradientKind::from_name(g.name()), Some(g));
+        }
+        assert_eq!(GradientKind::from_name("backward"), None);
+    }
+}

@@ -1,0 +1,632 @@
+//! The report's SVG plots, drawn with plotters' SVG backend (text stays SVG `<text>`, no fonts
+//! needed): per observable the data against the fitted model and the weighted residuals against
+//! time, per output the residual histogram with the noise model's density, and the multistart
+//! waterfall (sorted final objectives, as in the systems-biology practice of Raue et al. 2013,
+//! "Lessons learned from quantitative dynamical modeling in systems biology", PLoS ONE 8(9)).
+
+use std::collections::HashSet;
+use std::fmt::Display;
+
+use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use super::numbers::{scientific, sig};
+use super::{FitSummary, ReportError};
+
+const SIZE: (u32, u32) = (860, 500);
+const FONT: &str = "sans-serif";
+const BLUE_: RGBColor = RGBColor(31, 119, 180);
+const RED_: RGBColor = RGBColor(214, 39, 40);
+const GREEN_: RGBColor = RGBColor(44, 160, 44);
+const ORANGE_: RGBColor = RGBColor(255, 127, 14);
+const GREY_: RGBColor = RGBColor(120, 120, 120);
+
+/// What a plot shows; indices are into `FitSummary::experiments` and their `observables`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Kind {
+    Fit { experiment: usize, observable: usize },
+    Residuals { experiment: usize, observable: usize },
+    Histogram { output: String },
+    Waterfall,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plot {
+    /// File name inside the report folder.
+    pub file: String,
+    pub kind: Kind,
+}
+
+/// The plots of one report, with stable file names.
+#[derive(Debug, Clone, Default)]
+pub struct Plots {
+    items: Vec<Plot>,
+}
+
+impl Plots {
+    pub fn all(&self) -> &[Plot] {
+        &self.items
+    }
+
+    pub fn file(&self, kind: &Kind) -> Option<&str> {
+        self.items.iter().find(|p| &p.kind == kind).map(|p| p.file.as_str())
+    }
+}
+
+/// Which plots the summary calls for, in the report's order: the waterfall when at least one start
+/// finished, a fit and a residual plot per observable, a histogram per output with a residual.
+pub fn plan(s: &FitSummary) -> Plots {
+    let mut names = FileNames::default();
+    let mut items = Vec::new();
+    if s.multistart.final_values.iter().any(|v| v.is_finite()) {
+        items.push(Plot { file: names.unique("waterfall"), kind: Kind::Waterfall });
+    }
+    for (e, exp) in s.experiments.iter().enumerate() {
+        for (o, obs) in exp.observables.iter().enumerate() {
+            let stem = format!("{}_{}", safe(&exp.name), safe(&obs.output));
+            items.push(Plot {
+                file: names.unique(&format!("fit_{stem}")),
+                kind: Kind::Fit { experiment: e, observable: o },
+            });
+            items.push(Plot {
+                file: names.unique(&format!("residuals_{stem}")),
+                kind: Kind::Residuals { experiment: e, observable: o },
+            });
+        }
+    }
+    for output in outputs(s) {
+        if !pooled_residuals(s, &output).is_empty() {
+            let file = names.unique(&format!("histogram_{}", safe(&output)));
+            items.push(Plot { file, kind: Kind::Histogram { output } });
+        }
+    }
+    Plots { items }
+}
+
+/// The observed outputs in order of first appearance.
+pub fn outputs(s: &FitSummary) -> Vec<String> {
+    let mut seen = Vec::new();
+    for obs in s.experiments.iter().flat_map(|e| &e.observables) {
+        if !seen.contains(&obs.output) {
+            seen.push(obs.output.clone());
+        }
+    }
+    seen
+}
+
+/// The finite weighted residuals of an output over every experiment that observes it.
+pub fn pooled_residuals(s: &FitSummary, output: &str) -> Vec<f64> {
+    s.experiments
+        .iter()
+        .flat_map(|e| &e.observables)
+        .filter(|o| o.output == output)
+        .flat_map(|o| o.residuals.iter().copied())
+        .filter(|r| r.is_finite())
+        .collect()
+}
+
+/// A file-name-safe form of a name: ASCII letters, digits, '-' and '_' kept, anything else '_'.
+fn safe(name: &str) -> String {
+    let s: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
+    if s.is_empty() {
+        "unnamed".into()
+    } else {
+        s
+    }
+}
+
+/// Distinct file names: two names that differ only in unsafe characters ("a b", "a_b") get a
+/// numeric suffix in the order they come, so the names are stable for a given problem.
+#[derive(Default)]
+struct FileNames {
+    used: HashSet<String>,
+}
+
+impl FileNames {
+    fn unique(&mut self, stem: &str) -> String {
+        let mut file = format!("{stem}.svg");
+        let mut k = 2;
+        while self.used.contains(&file) {
+            file = format!("{stem}_{k}.svg");
+            k += 1;
+        }
+        self.used.insert(file.clone());
+        file
+    }
+}
+
+/// The SVG text of one plot.
+pub fn render(s: &FitSummary, plot: &Plot) -> Result<String, ReportError> {
+    let drawn = match &plot.kind {
+        Kind::Fit { experiment, observable } => fit(s, *experiment, *observable),
+        Kind::Residuals { experiment, observable } => residuals(s, *experiment, *observable),
+        Kind::Histogram { output } => histogram(s, output),
+        Kind::Waterfall => waterfall(s),
+    };
+    drawn.map_err(|message| ReportError::Plot { file: plot.file.clone(), message })
+}
+
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+fn message(e: impl Display) -> String {
+    e.to_string()
+}
+
+fn canvas(draw: impl FnOnce(&Area<'_>) -> Result<(), String>) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(message)?;
+        draw(&root)?;
+        root.present().map_err(message)?;
+    }
+    Ok(svg)
+}
+
+/// "name [unit]", or the name alone when it has no unit.
+fn with_unit(name: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name} [{unit}]")
+    }
+}
+
+/// A plotting range around the finite values, 5% wider on each side; a single value or none
+/// still gets a range of nonzero width, which plotters needs.
+fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) =
+        values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+    if lo > hi {
+        return (0.0, 1.0);
+    }
+    let width = hi - lo;
+    if width <= 1e-12 * lo.abs().max(hi.abs()) {
+        let pad = if lo == 0.0 { 1.0 } else { 0.05 * lo.abs() };
+        return (lo - pad, hi + pad);
+    }
+    (lo - 0.05 * width, hi + 0.05 * width)
+}
+
+/// The corner for the legend: the one whose legend-sized box (a third of the width, a fifth of
+/// the height) covers the fewest points, upper right first on ties.
+fn quiet_corner(points: &[(f64, f64)], (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> SeriesLabelPosition {
+    let (w, h) = (x1 - x0, y1 - y0);
+    let count = |right: bool, upper: bool| {
+        points
+            .iter()
+            .filter(|(x, y)| {
+                let in_x = if right { *x > x1 - w / 3.0 } else { *x < x0 + w / 3.0 };
+                let in_y = if upper { *y > y1 - h / 5.0 } else { *y < y0 + h / 5.0 };
+                in_x && in_y
+            })
+            .count()
+    };
+    let corners = [
+        (count(true, true), SeriesLabelPosition::UpperRight),
+        (count(false, true), SeriesLabelPosition::UpperLeft),
+        (count(true, false), SeriesLabelPosition::LowerRight),
+        (count(false, false), SeriesLabelPosition::LowerLeft),
+    ];
+    // min_by_key keeps the first of equal minima: the order above is the preference.
+    corners.into_iter().min_by_key(|c| c.0).map_or(SeriesLabelPosition::UpperRight, |c| c.1)
+}
+
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .label_font((FONT, 16))
+        .draw()
+        .map_err(message)
+}
+
+/// Data as points, the fitted model as a line through its values at the sample times.
+fn fit(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
+    let (exp, obs) = observable(s, e, o)?;
+    let data: Vec<(f64, f64)> = obs
+        .times
+        .iter()
+        .zip(&obs.data)
+        .map(|(&t, &y)| (t, y))
+        .filter(|(t, y)| t.is_finite() && y.is_finite())
+        .collect();
+    let model: Vec<(f64, f64)> = obs
+        .times
+        .iter()
+        .zip(&obs.model)
+        .map(|(&t, &y)| (t, y))
+        .filter(|(t, y)| t.is_finite() && y.is_finite())
+        .collect();
+    let (x0, x1) = span(obs.times.iter().copied());
+    let (y0, y1) = span(data.iter().chain(&model).map(|p| p.1));
+    let corner = quiet_corner(&[data.as_slice(), model.as_slice()].concat(), (x0, x1), (y0, y1));
+    let title = format!("{}: {}, data and fitted model", exp.name, obs.output);
+    canvas(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, (FONT, 26))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(message)?;
+        chart
+            .configure_mesh()
+            .x_desc(with_unit("t", &s.time_unit))
+            .y_desc(with_unit(&obs.output, &obs.unit))
+            .x_label_formatter(&|v| sig(*v, 4))
+            .y_label_formatter(&|v| sig(*v, 4))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .draw()
+            .map_err(message)?;
+        chart
+            .draw_series(data.iter().map(|&p| Circle::new(p, 3, BLUE_.filled())))
+            .map_err(message)?
+            .label(format!("data ({})", obs.column))
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
+        chart
+            .draw_series(LineSeries::new(model.iter().copied(), RED_.stroke_width(2)))
+            .map_err(message)?
+            .label("fitted model")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(2)));
+        legend(&mut chart, corner)
+    })
+}
+
+/// Half-width of the central 95% band of the standardised noise model, and its name: the
+/// standard normal for l2 and huber (1.96), the standard Laplace for l1 (P(|r| > a) = exp(-a),
+/// so a = ln 20).
+fn band(loss: &str) -> (f64, &'static str) {
+    if loss == "l1" {
+        (20f64.ln(), "Laplace(0, 1)")
+    } else {
+        (1.959964, "N(0, 1)")
+    }
+}
+
+/// Weighted residuals against time, with zero and the 95% band of the noise model.
+fn residuals(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
+    let (exp, obs) = observable(s, e, o)?;
+    let points: Vec<(f64, f64)> = obs
+        .times
+        .iter()
+        .zip(&obs.residuals)
+        .map(|(&t, &r)| (t, r))
+        .filter(|(t, r)| t.is_finite() && r.is_finite())
+        .collect();
+    let (z, noise) = band(&s.goodness.loss);
+    let (x0, x1) = span(obs.times.iter().copied());
+    let m = points.iter().fold(z, |m, p| m.max(p.1.abs())) * 1.1;
+    let mut marks = points.clone();
+    marks.extend([(x0, z), (x1, z), (x0, -z), (x1, -z)]);
+    let corner = quiet_corner(&marks, (x0, x1), (-m, m));
+    let title = format!("{}: {}, weighted residuals", exp.name, obs.output);
+    canvas(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, (FONT, 26))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, -m..m)
+            .map_err(message)?;
+        chart
+            .configure_mesh()
+            .x_desc(with_unit("t", &s.time_unit))
+            .y_desc("(model - data) / sigma")
+            .x_label_formatter(&|v| sig(*v, 4))
+            .y_label_formatter(&|v| sig(*v, 3))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .draw()
+            .map_err(message)?;
+        chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
+        for sign in [1.0, -1.0] {
+            let series = chart
+                .draw_series(LineSeries::new([(x0, sign * z), (x1, sign * z)], GREY_.stroke_width(1)))
+                .map_err(message)?;
+            if sign > 0.0 {
+                series
+                    .label(format!("±{}: 95% of {noise}", sig(z, 3)))
+                    .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREY_.stroke_width(1)));
+            }
+        }
+        chart
+            .draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE_.filled())))
+            .map_err(message)?
+            .label("weighted residual")
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
+        legend(&mut chart, corner)
+    })
+}
+
+/// Bin count for n values: about sqrt(n), kept between 5 and 40 so that neither a short nor a
+/// long record gives a meaningless picture.
+fn bin_count(n: usize) -> usize {
+    ((n as f64).sqrt().ceil() as usize).clamp(5, 40)
+}
+
+/// A histogram as a density over bins of equal width.
+struct Bins {
+    /// The bins cover [-half_width, half_width].
+    half_width: f64,
+    width: f64,
+    /// count / (n width) per bin.
+    density: Vec<f64>,
+}
+
+/// Bins symmetric about 0 reaching at least +-4, so that the noise model's tails show, and past
+/// the largest residual.
+fn binned_density(r: &[f64]) -> Bins {
+    let n = r.len().max(1);
+    let m = r.iter().fold(4.0f64, |m, v| m.max(v.abs() * 1.05));
+    let k = bin_count(n);
+    let width = 2.0 * m / k as f64;
+    let mut counts = vec![0usize; k];
+    for v in r {
+        // Clamped: rounding can put the largest residual one bin past the end.
+        let bin = (((v + m) / width).floor().max(0.0) as usize).min(k - 1);
+        counts[bin] += 1;
+    }
+    let density = counts.iter().map(|&c| c as f64 / (n as f64 * width)).collect();
+    Bins { half_width: m, width, density }
+}
+
+/// Density of the standardised noise model: N(0, 1) for l2 and huber, Laplace(0, 1) for l1.
+fn noise_density(loss: &str, r: f64) -> f64 {
+    if loss == "l1" {
+        0.5 * (-r.abs()).exp()
+    } else {
+        (-0.5 * r * r).exp() / (2.0 * std::f64::consts::PI).sqrt()
+    }
+}
+
+/// Histogram of an output's weighted residuals as a density (count / (n width)), so that it
+/// compares directly with the noise model's density drawn over it.
+fn histogram(s: &FitSummary, output: &str) -> Result<String, String> {
+    let r = pooled_residuals(s, output);
+    if r.is_empty() {
+        return Err(format!("output '{output}' has no residuals"));
+    }
+    let n = r.len();
+    let Bins { half_width: m, width, density } = binned_density(&r);
+    let loss = s.goodness.loss.as_str();
+    let (_, noise) = band(loss);
+    let curve: Vec<(f64, f64)> =
+        (0..=400).map(|i| -m + 2.0 * m * i as f64 / 400.0).map(|x| (x, noise_density(loss, x))).collect();
+    let top = density.iter().chain(curve.iter().map(|p| &p.1)).fold(0.0f64, |a, &b| a.max(b)) * 1.15;
+    let title = format!("{output}: distribution of the weighted residuals (n = {n})");
+    canvas(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, (FONT, 26))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(-m..m, 0.0..top)
+            .map_err(message)?;
+        chart
+            .configure_mesh()
+            .x_desc("(model - data) / sigma")
+            .y_desc("density")
+            .x_label_formatter(&|v| sig(*v, 3))
+            .y_label_formatter(&|v| sig(*v, 3))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .draw()
+            .map_err(message)?;
+        chart
+            .draw_series(density.iter().enumerate().map(|(i, &d)| {
+                let left = -m + i as f64 * width;
+                Rectangle::new([(left, 0.0), (left + width, d)], BLUE_.mix(0.55).filled())
+            }))
+            .map_err(message)?
+            .label("residuals")
+            .legend(|(x, y)| Rectangle::new([(x - 8, y - 5), (x + 8, y + 5)], BLUE_.mix(0.55).filled()));
+        chart
+            .draw_series(LineSeries::new(curve.iter().copied(), RED_.stroke_width(2)))
+            .map_err(message)?
+            .label(format!("{noise} density"))
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(2)));
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
+    })
+}
+
+/// A log axis when the finished starts' objectives are all positive and span two decades or
+/// more: then the best start and the poor local minima cannot share a linear axis legibly.
+pub fn waterfall_log_axis(values: &[f64]) -> bool {
+    let (lo, hi) = values
+        .iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
+    lo > 0.0 && hi / lo >= 100.0
+}
+
+/// Final objectives of the finished starts, best first; the first `best_hits` reached the best.
+fn waterfall(s: &FitSummary) -> Result<String, String> {
+    let ms = &s.multistart;
+    let mut values: Vec<f64> = ms.final_values.iter().copied().filter(|v| v.is_finite()).collect();
+    values.sort_by(f64::total_cmp);
+    if values.is_empty() {
+        return Err("no start finished".into());
+    }
+    let hits = ms.best_hits.min(values.len());
+    let ranked: Vec<(i32, f64)> = values.iter().enumerate().map(|(i, &v)| (i as i32 + 1, v)).collect();
+    let title = format!("Multistart: {} of {} starts reached the best objective", ms.best_hits, ms.starts);
+    let log = waterfall_log_axis(&values);
+    let desc = Waterfall { title, hits, ranked: &ranked, n: values.len() as i32, log };
+    if log {
+        let (lo, hi) = (values[0], values[values.len() - 1]);
+        canvas(|root| desc.draw(root, (lo / 1.5..hi * 1.5).log_scale()))
+    } else {
+        let (lo, hi) = span(values.iter().copied());
+        canvas(|root| desc.draw(root, lo..hi))
+    }
+}
+
+struct Waterfall<'a> {
+    title: String,
+    hits: usize,
+    ranked: &'a [(i32, f64)],
+    n: i32,
+    log: bool,
+}
+
+impl Waterfall<'_> {
+    /// Draws on a linear or a log y axis (the two are different coordinate types).
+    fn draw<Y>(&self, root: &Area<'_>, y: Y) -> Result<(), String>
+    where
+        Y: AsRangedCoord<Value = f64>,
+        Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    {
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, (FONT, 26))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(0..self.n + 1, y)
+            .map_err(message)?;
+        chart
+            .configure_mesh()
+            .x_desc("start, sorted by final objective")
+            .y_desc("final objective")
+            .x_labels((self.n as usize + 2).min(12))
+            .x_label_formatter(&|v| if *v >= 1 && *v <= self.n { v.to_string() } else { String::new() })
+            .y_label_formatter(&|v| if self.log { scientific(*v, 3) } else { sig(*v, 4) })
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .draw()
+            .map_err(message)?;
+        let (best, rest) = self.ranked.split_at(self.hits);
+        chart.draw_series(LineSeries::new(self.ranked.iter().copied(), GREY_.stroke_width(1))).map_err(message)?;
+        chart
+            .draw_series(best.iter().map(|&p| Circle::new(p, 4, GREEN_.filled())))
+            .map_err(message)?
+            .label("reached the best")
+            .legend(|(x, y)| Circle::new((x, y), 4, GREEN_.filled()));
+        chart
+            .draw_series(rest.iter().map(|&p| Circle::new(p, 4, ORANGE_.filled())))
+            .map_err(message)?
+            .label("other local minimum")
+            .legend(|(x, y)| Circle::new((x, y), 4, ORANGE_.filled()));
+        // Sorted ascending, the points leave the upper left empty.
+        legend(&mut chart, SeriesLabelPosition::UpperLeft)
+    }
+}
+
+fn observable(s: &FitSummary, e: usize, o: usize) -> Result<(&super::ExperimentFit, &super::ObservableFit), String> {
+    let exp = s.experiments.get(e).ok_or_else(|| format!("no experiment {e}"))?;
+    let obs = exp.observables.get(o).ok_or_else(|| format!("experiment '{}' has no observable {o}", exp.name))?;
+    Ok((exp, obs))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::tests::{check_xml, example};
+
+    #[test]
+    fn file_names_are_safe_stable_and_distinct() {
+        assert_eq!(safe("ramp 2/b"), "ramp_2_b");
+        assert_eq!(safe("x0.T2_1"), "x0_T2_1");
+        assert_eq!(safe(""), "unnamed");
+        let mut names = FileNames::default();
+        assert_eq!(names.unique("fit_a_b"), "fit_a_b.svg");
+        assert_eq!(names.unique("fit_a_b"), "fit_a_b_2.svg");
+        let plots = plan(&example());
+        assert_eq!(plots.file(&Kind::Fit { experiment: 1, observable: 0 }), Some("fit_ramp_2_v.svg"));
+        assert_eq!(plots.file(&Kind::Histogram { output: "i".into() }), Some("histogram_i.svg"));
+        assert_eq!(plots.file(&Kind::Waterfall), Some("waterfall.svg"));
+    }
+
+    #[test]
+    fn legend_goes_where_the_points_are_not() {
+        let rising: Vec<(f64, f64)> = (0..=10).map(|i| (i as f64, i as f64)).collect();
+        assert!(matches!(quiet_corner(&rising, (0.0, 10.0), (0.0, 10.0)), SeriesLabelPosition::UpperLeft));
+        let falling: Vec<(f64, f64)> = (0..=10).map(|i| (i as f64, 10.0 - i as f64)).collect();
+        assert!(matches!(quiet_corner(&falling, (0.0, 10.0), (0.0, 10.0)), SeriesLabelPosition::UpperRight));
+    }
+
+    #[test]
+    fn waterfall_axis_is_log_only_over_decades_of_positive_values() {
+        assert!(waterfall_log_axis(&[1.0, 1.0, 500.0, f64::NAN]));
+        assert!(!waterfall_log_axis(&[100.0, 101.0, 150.0]));
+        assert!(!waterfall_log_axis(&[-5.0, 3.0, 1e4]));
+        // The example's objectives are -2 ln L < 0: a linear axis.
+        assert!(!waterfall_log_axis(&example().multistart.final_values));
+    }
+
+    #[test]
+    fn waterfall_plots_the_finished_starts_only() {
+        let mut s = example();
+        s.multistart.final_values = vec![120.0, 12_000.0, f64::NAN, 120.0, 450.0];
+        let svg = render(&s, &Plot { file: "waterfall.svg".into(), kind: Kind::Waterfall }).expect("waterfall draws");
+        assert_eq!(check_xml(&svg).as_deref(), Ok("svg"));
+        // 4 finished starts plus the two legend markers.
+        assert_eq!(svg.matches("<circle").count(), 4 + 2);
+        // 120 to 12000 spans two decades: a log axis, labelled in powers of ten.
+        assert!(svg.contains("\n1e3\n"), "{svg}");
+        s.multistart.final_values = vec![f64::NAN];
+        assert!(plan(&s).file(&Kind::Waterfall).is_none());
+    }
+
+    #[test]
+    fn histogram_is_a_density() {
+        // 37 values: ceil(sqrt(37)) = 7 bins over [-4, 4] (no value beyond +-4/1.05).
+        let r: Vec<f64> = (0..37).map(|i| -3.6 + 0.2 * i as f64).collect();
+        let bins = binned_density(&r);
+        assert_eq!(bins.density.len(), 7);
+        assert_eq!(bins.half_width, 4.0);
+        // sum(density * width) = sum(count) / n = 1, up to a few roundings.
+        let area: f64 = bins.density.iter().map(|d| d * bins.width).sum();
+        assert!((area - 1.0).abs() < 1e-12, "{area}");
+        // The middle bin [-4/7, 4/7) holds the 5 values -0.4, -0.2, 0, 0.2, 0.4.
+        assert!((bins.density[3] * 37.0 * bins.width - 5.0).abs() < 1e-9);
+        // A large residual widens the bins instead of falling off the end.
+        let bins = binned_density(&[0.0, 10.0]);
+        assert!((bins.half_width - 10.5).abs() < 1e-12);
+        assert_eq!(bin_count(2), 5);
+    }
+
+    #[test]
+    fn noise_densities_and_bands() {
+        // Midpoint rule on [-20, 20] with h = 2e-3: error far below 1e-6 for both densities
+        // (the Laplace kink at 0 falls on a cell edge, each side is smooth) and the tails beyond
+        // 20 are below exp(-20).
+        let h = 40.0 / 20_000.0;
+        let mass = |loss: &str| (0..20_000).map(|i| noise_density(loss, -20.0 + h * (i as f64 + 0.5)) * h).sum::<f64>();
+        assert!((mass("l1") - 1.0).abs() < 1e-6 && (mass("l2") - 1.0).abs() < 1e-6);
+        // 95% bands: P(|Z| > 1.959964) = 0.05 for N(0, 1), exp(-ln 20) = 0.05 for Laplace(0, 1).
+        assert!(((-band("l1").0).exp() - 0.05).abs() < 1e-12);
+        let tail: f64 =
+            (0..20_000).map(|i| 1.959964 + h * (i as f64 + 0.5)).map(|x| 2.0 * noise_density("l2", x) * h).sum();
+        assert!((tail - 0.05).abs() < 1e-6, "{tail}");
+    }
+
+    #[test]
+    fn l1_plots_show_the_laplace_noise_model() {
+        let mut s = example();
+        s.goodness.loss = "l1".into();
+        let kind = Kind::Residuals { experiment: 0, observable: 0 };
+        let svg = render(&s, &Plot { file: "r.svg".into(), kind }).expect("draws");
+        assert!(svg.contains("±3: 95% of Laplace(0, 1)"), "{svg}");
+        let svg = render(&s, &Plot { file: "h.svg".into(), kind: Kind::Histogram { output: "v".into() } }).expect("draws");
+        assert!(svg.contains("Laplace(0, 1) density"));
+    }
+
+    #[test]
+    fn text_in_plots_is_escaped() {
+        let mut s = example();
+        s.experiments[0].name = "a<b & c".into();
+        let svg = render(&s, &Plot { file: "x.svg".into(), kind: Kind::Fit { experiment: 0, observable: 0 } })
+            .expect("draws");
+        assert_eq!(check_xml(&svg).as_deref(), Ok("svg"));
+        assert!(svg.contains("a&lt;b &amp; c"));
+    }
+}
