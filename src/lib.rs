@@ -5,6 +5,7 @@
 //! `report`; `cli` wires them together.
 
 pub mod model;
+pub mod estimate;
 pub mod ode;
 pub mod problem;
 pub mod report;

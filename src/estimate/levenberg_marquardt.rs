@@ -1,0 +1,565 @@
+//! # Levenberg-Marquardt with bounds and linear inequalities
+//!
+//! Minimises F(theta) = sum phi(r_i(theta)) for a loss phi (see `robust`) over the feasible set of
+//! `bounded_step`. Each iteration takes the step d of the convex QP
+//!
+//!     min |J~ d + r~|^2 + lambda |D d|^2   subject to the bounds and the linearised constraints,
+//!
+//! where J~, r~ are the rows sqrt(w_i/2) J_i, sqrt(w_i/2) r_i with the IRLS weights w_i of the loss
+//! (w = 2 for l2, so J~ = J, r~ = r), and D = diag of the running maximum of J's column norms
+//! (Moré 1978, eq. 6.3; a zero column gets 1). The columns of the loss-free J set D: the IRLS
+//! weights of l1 (up to 1e6) would otherwise inflate D for good and freeze a parameter.
+//!
+//! The damping follows the gain ratio rho = (F(theta) - F(theta + d)) / (L(0) - L(d)), L the
+//! quadratic model (Madsen, Nielsen & Tingleff 2004, sec. 3.2, after Nielsen 1999): rho > 0 accepts
+//! and sets lambda *= max(1/3, 1 - (2 rho - 1)^3), nu = 2; otherwise lambda *= nu, nu *= 2. A trial
+//! point whose residuals cannot be evaluated (the problem returns Err, e.g. a failed integration)
+//! is a rejected step, not a failure.
+//!
+//! ## Requirements on the optimization problem
+//!
+//! The problem implements [`Operator`] (theta -> weighted residuals) and [`Jacobian`]
+//! (theta -> their Jacobian) over nalgebra's `DVector<f64>` / `DMatrix<f64>`. The initial
+//! parameter vector must be feasible (see `FeasibleSet::project`).
+//!
+//! ## Stopping
+//!
+//! Gradient: |g_proj|_inf <= tol_g (1 + F), g_proj the gradient with components pushing out of an
+//! active bound removed. Step: |d| <= tol_x (|theta| + tol_x). Objective: an accepted step whose
+//! actual and predicted reductions are both <= tol_f F (MINPACK's ftol test). Damping limit: lambda
+//! above 1e16 (no reduction possible at machine precision). The reason is kept in [`Termination`].
+//!
+//! ## References
+//!
+//! Jorge J. Moré (1978). The Levenberg-Marquardt algorithm: implementation and theory. In
+//! Numerical Analysis, Lecture Notes in Mathematics 630, Springer, 105-116.
+//!
+//! Kaj Madsen, Hans Bruun Nielsen and Ole Tingleff (2004). Methods for non-linear least squares
+//! problems, 2nd ed. IMM, Technical University of Denmark.
+
+use argmin::core::{
+    Error, IterState, Jacobian, Operator, Problem, Solver, State, TerminationReason,
+    TerminationStatus, KV,
+};
+use nalgebra::{DMatrix, DVector};
+
+use super::bounded_step::FeasibleSet;
+use super::robust::Loss;
+
+/// The state LM keeps: theta, gradient of F, Jacobian, residuals, cost F.
+pub type LmState = IterState<DVector<f64>, DVector<f64>, DMatrix<f64>, (), DVector<f64>, f64>;
+
+/// Why a local run stopped (besides argmin's iteration limit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Termination {
+    GradientTolerance,
+    StepTolerance,
+    ObjectiveTolerance,
+    DampingLimit,
+}
+
+impl Termination {
+    pub fn text(self) -> &'static str {
+        match self {
+            Termination::GradientTolerance => "gradient below tolerance",
+            Termination::StepTolerance => "step below tolerance",
+            Termination::ObjectiveTolerance => "objective reduction below tolerance",
+            Termination::DampingLimit => "damping limit reached (no further reduction possible)",
+        }
+    }
+}
+
+/// Damping above this (relative to diag(J'J)/D^2, which Moré's D keeps near 1) means steps too
+/// short to change theta in double precision.
+const LAMBDA_LIMIT: f64 = 1e16;
+
+#[derive(Clone)]
+pub struct LevenbergMarquardt {
+    loss: Loss,
+    feasible: FeasibleSet,
+    /// lambda_0 = tau max_j (J'J)_jj / D_j^2 (Madsen et al. 2004, eq. 3.14).
+    tau: f64,
+    tol_gradient: f64,
+    tol_step: f64,
+    tol_objective: f64,
+    lambda: f64,
+    nu: f64,
+    d_scale: DVector<f64>,
+    stop: Option<Termination>,
+    accepted: usize,
+    rejected: usize,
+}
+
+impl LevenbergMarquardt {
+    /// LM for `loss` on `feasible`, with tau = 1e-3 and tolerances 1e-10 (gradient, step,
+    /// objective).
+    pub fn new(loss: Loss, feasible: FeasibleSet) -> Self {
+        let n = feasible.dim();
+        LevenbergMarquardt {
+            loss,
+            feasible,
+            tau: 1e-3,
+            tol_gradient: 1e-10,
+            tol_step: 1e-10,
+            tol_objective: 1e-10,
+            lambda: 0.0,
+            nu: 2.0,
+            d_scale: DVector::from_element(n, 1.0),
+            stop: None,
+            accepted: 0,
+            rejected: 0,
+        }
+    }
+
+    /// Initial damping factor tau, in (0, 1e6] (Madsen et al.: 1e-6 near the solution, up to 1).
+    pub fn with_tau(mut self, tau: f64) -> Result<Self, Error> {
+        if !(tau > 0.0 && tau <= 1e6) {
+            return Err(invalid("Levenberg-Marquardt: tau must be in (0, 1e6]."));
+        }
+        self.tau = tau;
+        Ok(self)
+    }
+
+    /// Gradient tolerance, in [0, 1).
+    pub fn with_tol_gradient(mut self, tol: f64) -> Result<Self, Error> {
+        self.tol_gradient = check_tolerance(tol, "gradient")?;
+        Ok(self)
+    }
+
+    /// Step tolerance, in [0, 1).
+    pub fn with_tol_step(mut self, tol: f64) -> Result<Self, Error> {
+        self.tol_step = check_tolerance(tol, "step")?;
+        Ok(self)
+    }
+
+    /// Relative objective tolerance, in [0, 1).
+    pub fn with_tol_objective(mut self, tol: f64) -> Result<Self, Error> {
+        self.tol_objective = check_tolerance(tol, "objective")?;
+        Ok(self)
+    }
+
+    /// Why the run stopped, when it stopped on one of LM's own criteria.
+    pub fn termination(&self) -> Option<Termination> {
+        self.stop
+    }
+
+    pub fn lambda(&self) -> f64 {
+        self.lambda
+    }
+
+    /// (accepted, rejected) steps.
+    pub fn steps(&self) -> (usize, usize) {
+        (self.accepted, self.rejected)
+    }
+
+    /// J~ and r~: rows scaled by sqrt(w_i / 2).
+    fn weighted(&self, j: &DMatrix<f64>, r: &DVector<f64>) -> (DMatrix<f64>, DVector<f64>) {
+        let s = DVector::from_fn(r.len(), |i, _| (0.5 * self.loss.irls_weight(r[i])).sqrt());
+        let mut jw = j.clone();
+        for (i, mut row) in jw.row_iter_mut().enumerate() {
+            row *= s[i];
+        }
+        (jw, r.component_mul(&s))
+    }
+
+    /// Gradient of F = sum phi(r_i): J' psi(r).
+    fn gradient(&self, j: &DMatrix<f64>, r: &DVector<f64>) -> DVector<f64> {
+        j.tr_mul(&r.map(|v| self.loss.psi(v)))
+    }
+
+    /// Moré's D at the start: J's column norms, 1 for a zero column.
+    fn initial_scaling(j: &DMatrix<f64>) -> DVector<f64> {
+        DVector::from_iterator(
+            j.ncols(),
+            j.column_iter()
+                .map(|c| if c.norm() > 0.0 { c.norm() } else { 1.0 }),
+        )
+    }
+
+    /// Running maximum of J's column norms (Moré's D).
+    fn update_scaling(&mut self, j: &DMatrix<f64>) {
+        for (k, col) in j.column_iter().enumerate() {
+            self.d_scale[k] = self.d_scale[k].max(col.norm());
+        }
+    }
+
+    /// The gradient with components that push out of an active bound removed.
+    fn projected_gradient(&self, theta: &DVector<f64>, g: &DVector<f64>) -> DVector<f64> {
+        let f = &self.feasible;
+        DVector::from_fn(g.len(), |k, _| {
+            let at_lower = theta[k] <= f.lower[k] && g[k] > 0.0;
+            let at_upper = theta[k] >= f.upper[k] && g[k] < 0.0;
+            if at_lower || at_upper {
+                0.0
+            } else {
+                g[k]
+            }
+        })
+    }
+
+    fn gradient_converged(&self, theta: &DVector<f64>, g: &DVector<f64>, cost: f64) -> bool {
+        self.projected_gradient(theta, g).amax() <= self.tol_gradient * (1.0 + cost)
+    }
+
+    /// A rejected step: raise the damping (Nielsen), stop when it overflows.
+    fn reject(&mut self) {
+        self.rejected += 1;
+        self.lambda *= self.nu;
+        self.nu *= 2.0;
+        if self.lambda > LAMBDA_LIMIT || self.lambda.is_nan() {
+            self.stop = Some(Termination::DampingLimit);
+        }
+    }
+}
+
+fn invalid(text: &'static str) -> Error {
+    Error::msg(format!("Invalid parameter: \"{text}\""))
+}
+
+fn check_tolerance(tol: f64, what: &str) -> Result<f64, Error> {
+    if !(0.0..1.0).contains(&tol) {
+        return Err(Error::msg(format!(
+            "Invalid parameter: \"Levenberg-Marquardt: {what} tolerance must be in [0, 1).\""
+        )));
+    }
+    Ok(tol)
+}
+
+/// A trial point that was evaluated: its residuals, cost and the gain ratio.
+struct Trial {
+    theta: DVector<f64>,
+    residuals: DVector<f64>,
+    cost: f64,
+    rho: f64,
+    predicted: f64,
+}
+
+impl<O> Solver<O, LmState> for LevenbergMarquardt
+where
+    O: Operator<Param = DVector<f64>, Output = DVector<f64>>
+        + Jacobian<Param = DVector<f64>, Jacobian = DMatrix<f64>>,
+{
+    fn name(&self) -> &str {
+        "Levenberg-Marquardt (bounded, Moré scaling, Nielsen damping)"
+    }
+
+    fn init(
+        &mut self,
+        problem: &mut Problem<O>,
+        mut state: LmState,
+    ) -> Result<(LmState, Option<KV>), Error> {
+        let theta = state.take_param().ok_or_else(|| {
+            Error::msg("`LevenbergMarquardt` requires an initial parameter vector.")
+        })?;
+        if theta.len() != self.feasible.dim() {
+            return Err(Error::msg(
+                "`LevenbergMarquardt`: parameter dimension differs from the bounds.",
+            ));
+        }
+        let r = problem.apply(&theta)?;
+        let j = problem.jacobian(&theta)?;
+        self.d_scale = Self::initial_scaling(&j);
+        let (jw, _) = self.weighted(&j, &r);
+        let diag_max = (0..theta.len())
+            .map(|k| jw.column(k).norm_squared() / (self.d_scale[k] * self.d_scale[k]))
+            .fold(0.0, f64::max);
+        self.lambda = self.tau * diag_max.max(f64::MIN_POSITIVE);
+        self.nu = 2.0;
+        let cost = self.loss.objective(r.as_slice());
+        let g = self.gradient(&j, &r);
+        if self.gradient_converged(&theta, &g, cost) {
+            self.stop = Some(Termination::GradientTolerance);
+        }
+        Ok((
+            state
+                .param(theta)
+                .residuals(r)
+                .jacobian(j)
+                .gradient(g)
+                .cost(cost),
+            None,
+        ))
+    }
+
+    fn next_iter(
+        &mut self,
+        problem: &mut Problem<O>,
+        state: LmState,
+    ) -> Result<(LmState, Option<KV>), Error> {
+        let theta = state
+            .get_param()
+            .ok_or_else(|| Error::msg("LM: `param` not set"))?
+            .clone();
+        let cost = state.get_cost();
+        let Some(trial) = self.trial(problem, &state, &theta, cost)? else {
+            return Ok((state, None));
+        };
+        if trial.rho <= 0.0 {
+            self.reject();
+            return Ok((state, None));
+        }
+        // The Jacobian at the accepted point; failing to get it rejects the step like a failed
+        // residual evaluation.
+        let Ok(j) = problem.jacobian(&trial.theta) else {
+            self.reject();
+            return Ok((state, None));
+        };
+        self.accepted += 1;
+        self.update_scaling(&j);
+        self.lambda *= (1.0 - (2.0 * trial.rho - 1.0).powi(3)).max(1.0 / 3.0);
+        self.nu = 2.0;
+        let reduction = cost - trial.cost;
+        if reduction <= self.tol_objective * cost && trial.predicted <= self.tol_objective * cost {
+            self.stop = Some(Termination::ObjectiveTolerance);
+        }
+        let g = self.gradient(&j, &trial.residuals);
+        if self.gradient_converged(&trial.theta, &g, trial.cost) {
+            self.stop = Some(Termination::GradientTolerance);
+        }
+        let state = state
+            .param(trial.theta)
+            .residuals(trial.residuals)
+            .jacobian(j)
+            .gradient(g)
+            .cost(trial.cost);
+        Ok((state, None))
+    }
+
+    fn terminate(&mut self, _state: &LmState) -> TerminationStatus {
+        match self.stop {
+            Some(t) => {
+                TerminationStatus::Terminated(TerminationReason::SolverExit(t.text().into()))
+            }
+            None => TerminationStatus::NotTerminated,
+        }
+    }
+}
+
+impl LevenbergMarquardt {
+    /// Computes the bounded step and evaluates the trial point. None: the step was rejected
+    /// (failed QP or failed evaluation) or was below the step tolerance (then `stop` is set).
+    fn trial<O>(
+        &mut self,
+        problem: &mut Problem<O>,
+        state: &LmState,
+        theta: &DVector<f64>,
+        cost: f64,
+    ) -> Result<Option<Trial>, Error>
+    where
+        O: Operator<Param = DVector<f64>, Output = DVector<f64>>,
+    {
+        let r = state
+            .get_residuals()
+            .ok_or_else(|| Error::msg("LM: `residuals` not set"))?;
+        let j = state
+            .get_jacobian()
+            .ok_or_else(|| Error::msg("LM: `jacobian` not set"))?;
+        let (jw, rw) = self.weighted(j, r);
+        let Ok(next) = self
+            .feasible
+            .step(theta, &jw, &rw, &self.d_scale, self.lambda)
+        else {
+            self.reject();
+            return Ok(None);
+        };
+        let d = &next - theta;
+        if d.norm() <= self.tol_step * (theta.norm() + self.tol_step) {
+            self.stop = Some(Termination::StepTolerance);
+            return Ok(None);
+        }
+        // L(0) - L(d) = |r~|^2 - |J~ d + r~|^2 (F is measured in the same units as L).
+        let predicted = rw.norm_squared() - (&jw * &d + &rw).norm_squared();
+        let residuals = match problem.apply(&next) {
+            Ok(v) => v,
+            Err(_) => {
+                self.reject();
+                return Ok(None);
+            }
+        };
+        let new_cost = self.loss.objective(residuals.as_slice());
+        let rho = if predicted > 0.0 && new_cost.is_finite() {
+            (cost - new_cost) / predicted
+        } else {
+            -1.0
+        };
+        Ok(Some(Trial {
+            theta: next,
+            residuals,
+            cost: new_cost,
+            rho,
+            predicted,
+        }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use argmin::core::Executor;
+
+    fn unit_box(lo: f64, hi: f64) -> FeasibleSet {
+        FeasibleSet::new(
+            DVector::from_element(1, lo),
+            DVector::from_element(1, hi),
+            vec![super::super::Scale::Lin],
+            &[],
+        )
+    }
+
+    /// r(x) = x - 3, J = 1; the residual fails to evaluate above `fails_above`.
+    struct Line {
+        fails_above: f64,
+    }
+
+    impl Operator for Line {
+        type Param = DVector<f64>;
+        type Output = DVector<f64>;
+        fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
+            if x[0] > self.fails_above {
+                return Err(Error::msg("evaluation failed"));
+            }
+            Ok(DVector::from_element(1, x[0] - 3.0))
+        }
+    }
+
+    impl Jacobian for Line {
+        type Param = DVector<f64>;
+        type Jacobian = DMatrix<f64>;
+        fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
+            Ok(DMatrix::from_element(1, 1, 1.0))
+        }
+    }
+
+    fn run(lm: LevenbergMarquardt, problem: Line, iters: u64) -> (f64, LevenbergMarquardt) {
+        let res = Executor::new(problem, lm)
+            .configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(iters))
+            .run()
+            .unwrap();
+        (res.state.get_param().unwrap()[0], res.solver)
+    }
+
+    #[test]
+    fn defaults_and_setters() {
+        let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-1.0, 1.0));
+        assert_eq!(lm.tau, 1e-3);
+        assert_eq!(
+            (lm.tol_gradient, lm.tol_step, lm.tol_objective),
+            (1e-10, 1e-10, 1e-10)
+        );
+        let lm = lm.with_tau(0.5).unwrap().with_tol_step(1e-6).unwrap();
+        assert_eq!((lm.tau, lm.tol_step), (0.5, 1e-6));
+        let lm = lm
+            .with_tol_gradient(0.0)
+            .unwrap()
+            .with_tol_objective(1e-3)
+            .unwrap();
+        assert_eq!((lm.tol_gradient, lm.tol_objective), (0.0, 1e-3));
+    }
+
+    #[test]
+    fn setters_reject_invalid_values() {
+        let lm = || LevenbergMarquardt::new(Loss::L2, unit_box(-1.0, 1.0));
+        for tau in [0.0, -1.0, 2e6, f64::NAN] {
+            let e = lm().with_tau(tau).err().unwrap().to_string();
+            assert_eq!(
+                e,
+                "Invalid parameter: \"Levenberg-Marquardt: tau must be in (0, 1e6].\""
+            );
+        }
+        for tol in [-1e-3, 1.0, f64::NAN] {
+            assert!(lm()
+                .with_tol_gradient(tol)
+                .err()
+                .unwrap()
+                .to_string()
+                .contains("gradient tolerance"));
+            assert!(lm()
+                .with_tol_step(tol)
+                .err()
+                .unwrap()
+                .to_string()
+                .contains("step tolerance"));
+            assert!(lm()
+                .with_tol_objective(tol)
+                .err()
+                .unwrap()
+                .to_string()
+                .contains("objective tolerance"));
+        }
+    }
+
+    /// r = x - 3 from x = 0 with tau = 1: D = 1, lambda_0 = 1.
+    /// Step 1: d = -J'r / (J'J + lambda) = 3/2, x = 1.5; the model is exact, so rho = 1 and
+    /// lambda = 1 * max(1/3, 1 - (2 - 1)^3) = 1/3. Step 2: d = 1.5 / (4/3) = 1.125, x = 2.625.
+    #[test]
+    fn two_iterations_by_hand() {
+        let lm = || {
+            LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 10.0))
+                .with_tau(1.0)
+                .unwrap()
+        };
+        let (x, s) = run(
+            lm(),
+            Line {
+                fails_above: f64::INFINITY,
+            },
+            1,
+        );
+        assert!((x - 1.5).abs() < 1e-15);
+        assert!((s.lambda() - 1.0 / 3.0).abs() < 1e-15);
+        let (x, s) = run(
+            lm(),
+            Line {
+                fails_above: f64::INFINITY,
+            },
+            2,
+        );
+        assert!((x - 2.625).abs() < 1e-15);
+        assert!((s.lambda() - 1.0 / 9.0).abs() < 1e-15);
+        assert_eq!(s.steps(), (2, 0));
+    }
+
+    /// The first trial x = 1.5 fails to evaluate (fails above 1.25): rejected, lambda = 1 * nu = 2,
+    /// nu = 4, x stays 0. Step 2: d = 3 / (1 + 2) = 1, x = 1 evaluates; rho = 1, lambda = 2/3.
+    #[test]
+    fn failed_trial_is_a_rejected_step() {
+        let lm = || {
+            LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 10.0))
+                .with_tau(1.0)
+                .unwrap()
+        };
+        let (x, s) = run(lm(), Line { fails_above: 1.25 }, 1);
+        assert_eq!(x, 0.0);
+        assert_eq!((s.lambda(), s.nu, s.steps()), (2.0, 4.0, (0, 1)));
+        let (x, s) = run(lm(), Line { fails_above: 1.25 }, 2);
+        assert!((x - 1.0).abs() < 1e-15);
+        assert!((s.lambda() - 2.0 / 3.0).abs() < 1e-15);
+    }
+
+    /// With x <= 1 the unconstrained step to 1.5 crosses the bound; the QP step ends exactly on it,
+    /// where the projected gradient vanishes (its only component pushes out of the active bound).
+    #[test]
+    fn bounded_step_lands_on_the_bound() {
+        let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 1.0))
+            .with_tau(1.0)
+            .unwrap();
+        let (x, s) = run(
+            lm.clone(),
+            Line {
+                fails_above: f64::INFINITY,
+            },
+            1,
+        );
+        assert_eq!(x, 1.0);
+        let (x, s2) = run(
+            lm,
+            Line {
+                fails_above: f64::INFINITY,
+            },
+            50,
+        );
+        assert_eq!(x, 1.0);
+        assert_eq!(s.steps(), (1, 0));
+        assert_eq!(s2.termination(), Some(Termination::GradientTolerance));
+    }
+}

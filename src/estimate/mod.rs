@@ -1,0 +1,1563 @@
+//! Estimation: fits any residual model by bounded, linearly constrained multistart
+//! Levenberg-Marquardt, then says how well the parameters are determined.
+//!
+//! This layer knows nothing of ODEs: a [`ResidualModel`] gives weighted residuals
+//! r_i = (model_i - data_i)/sigma_i and their Jacobian at natural-unit parameters p. The pieces:
+//! - `scale`: the optimiser's scale (lin, or theta = log10 p);
+//! - `robust`: the losses l2 / l1 / huber, their IRLS weights, the noise scales and -2 ln L;
+//! - `bounded_step`: the step QP (clarabel) keeping iterates inside bounds and constraints;
+//! - `levenberg_marquardt`: LM as an argmin `Solver`;
+//! - `multistart`: the start design and the parallel runs;
+//! - `uncertainty`: Fisher information, covariance, Wald intervals, identifiability.
+//!
+//! Noise scales marked "estimate" are maximum-likelihood parameters, one per residual group: the
+//! caller passes raw residuals e (sigma 1) for such groups; LM on theta with the scales fixed
+//! alternates with the closed-form scale update (Gaussian sigma^2 = sum e^2/n_g, Laplace
+//! b = sum |e|/n_g) until the scales stop moving, which is the joint optimum of -2 ln L (block
+//! coordinate descent; each block step is an exact minimisation, so -2 ln L never increases).
+
+pub mod bounded_step;
+pub mod levenberg_marquardt;
+pub mod multistart;
+pub mod robust;
+pub mod scale;
+pub mod uncertainty;
+
+use argmin::core::{Executor, Jacobian, Operator, State};
+use nalgebra::{DMatrix, DVector};
+
+use bounded_step::FeasibleSet;
+use levenberg_marquardt::{LevenbergMarquardt, LmState, Termination};
+pub use multistart::Design;
+pub use robust::{Loss, HUBER_DELTA};
+pub use scale::Scale;
+pub use uncertainty::{ParameterUncertainty, Uncertainty};
+
+/// A model of weighted residuals: what the estimator fits.
+pub trait ResidualModel: Sync {
+    fn n_params(&self) -> usize;
+    fn n_residuals(&self) -> usize;
+    /// Residuals at natural-unit parameters p, and dr/dp (n_residuals x n_params) when asked.
+    fn evaluate(&self, p: &[f64], jacobian: bool) -> Result<Evaluation, EvaluationError>;
+}
+
+#[derive(Debug, Clone)]
+pub struct Evaluation {
+    pub residuals: DVector<f64>,
+    pub jacobian: Option<DMatrix<f64>>,
+}
+
+/// A failed evaluation (e.g. an integration failure), reported as a value.
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("{message}")]
+pub struct EvaluationError {
+    pub message: String,
+}
+
+/// One estimated parameter: start, bounds (natural units) and the optimiser's scale.
+#[derive(Debug, Clone)]
+pub struct ParameterSpace {
+    pub name: String,
+    pub initial: f64,
+    pub lower: f64,
+    pub upper: f64,
+    pub scale: Scale,
+}
+
+/// coefficients . p >= lower_bound, in natural units.
+#[derive(Debug, Clone)]
+pub struct LinearInequality {
+    pub coefficients: Vec<f64>,
+    pub lower_bound: f64,
+    pub label: String,
+}
+
+/// Residual groups sharing one noise scale; `estimate[g]` marks the scales to estimate.
+#[derive(Debug, Clone)]
+pub struct NoiseGroups {
+    pub group_of: Vec<usize>,
+    pub names: Vec<String>,
+    pub estimate: Vec<bool>,
+}
+
+/// Stopping tolerances of each local run (see `levenberg_marquardt`).
+#[derive(Debug, Clone, Copy)]
+pub struct Tolerances {
+    pub gradient: f64,
+    pub step: f64,
+    pub objective: f64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances {
+            gradient: 1e-10,
+            step: 1e-10,
+            objective: 1e-10,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct EstimationConfig {
+    pub parameters: Vec<ParameterSpace>,
+    pub constraints: Vec<LinearInequality>,
+    pub loss: Loss,
+    pub noise: Option<NoiseGroups>,
+    /// Fixed sigma_i of each residual (1.0 where the group's scale is estimated): enters -2 ln L.
+    pub sigma: Vec<f64>,
+    pub starts: usize,
+    pub seed: u64,
+    pub design: Design,
+    /// Iteration budget of each start (all alternation rounds together).
+    pub max_iter: usize,
+    pub tolerances: Tolerances,
+}
+
+impl EstimationConfig {
+    /// l2, no constraints, sigma_i = 1, one start, seed 1, Sobol design, 200 iterations.
+    pub fn new(parameters: Vec<ParameterSpace>, n_residuals: usize) -> Self {
+        EstimationConfig {
+            parameters,
+            constraints: vec![],
+            loss: Loss::L2,
+            noise: None,
+            sigma: vec![1.0; n_residuals],
+            starts: 1,
+            seed: 1,
+            design: Design::Sobol,
+            max_iter: 200,
+            tolerances: Tolerances::default(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum EstimationError {
+    #[error(
+        "parameter {name}: lower bound {lower} must be finite and below the upper bound {upper}"
+    )]
+    Bounds {
+        name: String,
+        lower: f64,
+        upper: f64,
+    },
+    #[error("parameter {name}: initial value {initial} is outside [{lower}, {upper}]")]
+    InitialOutsideBounds {
+        name: String,
+        initial: f64,
+        lower: f64,
+        upper: f64,
+    },
+    #[error("parameter {name}: scale log needs a positive lower bound, got {lower}")]
+    LogScaleNonPositive { name: String, lower: f64 },
+    #[error("{what}: expected {expected}, got {found}")]
+    Dimension {
+        what: String,
+        expected: usize,
+        found: usize,
+    },
+    #[error("invalid estimation settings: {0}")]
+    Invalid(String),
+    #[error("every start failed; start 0: {first}")]
+    AllStartsFailed { first: String },
+}
+
+/// The result of one local run.
+#[derive(Debug, Clone)]
+pub struct LocalFit {
+    /// Natural units.
+    pub p: Vec<f64>,
+    /// Optimiser's scale.
+    pub theta: Vec<f64>,
+    /// The value compared across starts: the loss, or -2 ln L when a noise scale is estimated.
+    pub objective: f64,
+    /// sum phi(r_i) of the loss at the end.
+    pub loss_value: f64,
+    /// Weighted residuals (with the estimated noise scales).
+    pub residuals: Vec<f64>,
+    /// Gradient of the loss in the optimiser's scale.
+    pub gradient: Vec<f64>,
+    /// Jacobian of the weighted residuals in the optimiser's scale.
+    pub jacobian: DMatrix<f64>,
+    /// Estimated noise scale of each group (1.0 for groups with fixed sigma).
+    pub noise_scales: Vec<f64>,
+    pub iterations: u64,
+    pub residual_evaluations: u64,
+    pub jacobian_evaluations: u64,
+    pub termination: String,
+    pub converged: bool,
+}
+
+/// One start: where it began (natural units, after projection onto the constraints) and how it
+/// ended.
+#[derive(Debug, Clone)]
+pub struct StartRecord {
+    pub index: usize,
+    pub start: Vec<f64>,
+    pub outcome: Result<LocalFit, String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct MultistartSummary {
+    pub starts: usize,
+    pub converged: usize,
+    pub failed: usize,
+    /// Starts whose objective is within `best_tolerance` of the best.
+    pub best_hits: usize,
+    pub best_tolerance: f64,
+    pub best_index: usize,
+    /// Final objective of every start in start order (None: failed), the waterfall's data.
+    pub final_values: Vec<Option<f64>>,
+}
+
+#[derive(Debug, Clone)]
+pub struct NoiseEstimate {
+    pub name: String,
+    pub scale: f64,
+    pub std_error: f64,
+    pub n: usize,
+}
+
+#[derive(Debug, Clone)]
+pub struct ConstraintValue {
+    pub label: String,
+    /// coefficients . p at the estimate.
+    pub value: f64,
+    pub lower_bound: f64,
+    pub active: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct Goodness {
+    pub loss: &'static str,
+    pub objective: f64,
+    pub minus_two_log_likelihood: f64,
+    pub n: usize,
+    /// Estimated parameters plus estimated noise scales.
+    pub k: usize,
+    pub aic: f64,
+    /// None when n - k - 1 <= 0.
+    pub aicc: Option<f64>,
+    pub bic: f64,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Counters {
+    pub iterations: u64,
+    pub residual_evaluations: u64,
+    pub jacobian_evaluations: u64,
+}
+
+#[derive(Debug, Clone)]
+pub struct Estimate {
+    pub best: LocalFit,
+    pub starts: Vec<StartRecord>,
+    pub multistart: MultistartSummary,
+    pub uncertainty: Uncertainty,
+    pub noise: Vec<NoiseEstimate>,
+    pub constraints: Vec<ConstraintValue>,
+    pub goodness: Goodness,
+    pub counters: Counters,
+}
+
+/// Starts within this relative distance (max(1, |best|)) of the best objective count as reaching
+/// it: local runs stop at a relative objective change of 1e-10, so runs into the same minimum agree
+/// far closer, while distinct minima of a chi-square differ by O(1).
+pub const BEST_TOLERANCE: f64 = 1e-6;
+
+/// Relative change of the noise scales between alternation rounds that ends the alternation.
+const NOISE_TOLERANCE: f64 = 1e-9;
+const NOISE_ROUNDS: usize = 100;
+
+/// A constraint within this relative distance (max(1, |b|)) of its bound is reported active.
+const ACTIVE: f64 = 1e-6;
+
+/// Fits `model` with `config`; `progress` is called with the number of finished starts.
+pub fn estimate(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Estimate, EstimationError> {
+    validate(model, config)?;
+    let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
+    let lower = scale::to_optimiser(
+        &scales,
+        &config
+            .parameters
+            .iter()
+            .map(|q| q.lower)
+            .collect::<Vec<_>>(),
+    );
+    let upper = scale::to_optimiser(
+        &scales,
+        &config
+            .parameters
+            .iter()
+            .map(|q| q.upper)
+            .collect::<Vec<_>>(),
+    );
+    let initial = scale::to_optimiser(
+        &scales,
+        &config
+            .parameters
+            .iter()
+            .map(|q| q.initial)
+            .collect::<Vec<_>>(),
+    );
+    let feasible = FeasibleSet::new(
+        DVector::from_column_slice(&lower),
+        DVector::from_column_slice(&upper),
+        scales.clone(),
+        &config.constraints,
+    );
+    let points = multistart::start_points(
+        config.design,
+        config.starts,
+        &initial,
+        &lower,
+        &upper,
+        config.seed,
+    )
+    .map_err(EstimationError::Invalid)?;
+    let starts = multistart::run_all(
+        &points,
+        |index, theta0| {
+            let projected = feasible.project(&DVector::from_column_slice(theta0));
+            let start_theta = projected
+                .as_ref()
+                .map(|t| t.as_slice().to_vec())
+                .unwrap_or(theta0.to_vec());
+            StartRecord {
+                index,
+                start: scale::to_natural(&scales, &start_theta),
+                outcome: projected
+                    .map_err(|e| e.to_string())
+                    .and_then(|t| local_fit(model, config, &feasible, t)),
+            }
+        },
+        progress,
+    );
+    let final_values: Vec<Option<f64>> = starts
+        .iter()
+        .map(|s| s.outcome.as_ref().ok().map(|f| f.objective))
+        .collect();
+    let Some(best_index) = multistart::best_index(&final_values) else {
+        let first = match &starts[0].outcome {
+            Err(m) => m.clone(),
+            Ok(_) => "objective not finite".to_string(),
+        };
+        return Err(EstimationError::AllStartsFailed { first });
+    };
+    let best = match &starts[best_index].outcome {
+        Ok(f) => f.clone(),
+        Err(m) => return Err(EstimationError::AllStartsFailed { first: m.clone() }),
+    };
+    let tolerance = BEST_TOLERANCE * best.objective.abs().max(1.0);
+    let fits = || starts.iter().filter_map(|s| s.outcome.as_ref().ok());
+    let multistart = MultistartSummary {
+        starts: starts.len(),
+        converged: fits().filter(|f| f.converged).count(),
+        failed: starts.iter().filter(|s| s.outcome.is_err()).count(),
+        best_hits: fits()
+            .filter(|f| (f.objective - best.objective).abs() <= tolerance)
+            .count(),
+        best_tolerance: tolerance,
+        best_index,
+        final_values,
+    };
+    let mut counters = Counters::default();
+    for f in fits() {
+        counters.iterations += f.iterations;
+        counters.residual_evaluations += f.residual_evaluations;
+        counters.jacobian_evaluations += f.jacobian_evaluations;
+    }
+    let names: Vec<String> = config.parameters.iter().map(|q| q.name.clone()).collect();
+    let info = uncertainty::ParameterInfo {
+        names: &names,
+        scales: &scales,
+        lower: &lower,
+        upper: &upper,
+    };
+    let uncertainty = uncertainty::analyse(
+        &info,
+        &DVector::from_column_slice(&best.theta),
+        &best.jacobian,
+        &DVector::from_column_slice(&best.residuals),
+        config.loss,
+    );
+    let noise = noise_estimates(config, &best);
+    let lhs = feasible.constraint_lhs(&DVector::from_column_slice(&best.theta));
+    let constraints = config
+        .constraints
+        .iter()
+        .zip(lhs)
+        .map(|(c, value)| ConstraintValue {
+            label: c.label.clone(),
+            value,
+            lower_bound: c.lower_bound,
+            active: value - c.lower_bound <= ACTIVE * c.lower_bound.abs().max(1.0),
+        })
+        .collect();
+    let goodness = goodness(config, &best, noise.len());
+    Ok(Estimate {
+        best,
+        starts,
+        multistart,
+        uncertainty,
+        noise,
+        constraints,
+        goodness,
+        counters,
+    })
+}
+
+fn validate(model: &dyn ResidualModel, config: &EstimationConfig) -> Result<(), EstimationError> {
+    let (np, nr) = (model.n_params(), model.n_residuals());
+    let dimension = |what: &str, expected: usize, found: usize| {
+        if expected == found {
+            Ok(())
+        } else {
+            Err(EstimationError::Dimension {
+                what: what.to_string(),
+                expected,
+                found,
+            })
+        }
+    };
+    dimension(
+        "parameters (the model's n_params)",
+        np,
+        config.parameters.len(),
+    )?;
+    dimension("sigma (one per residual)", nr, config.sigma.len())?;
+    for q in &config.parameters {
+        if !(q.lower.is_finite() && q.upper.is_finite() && q.lower < q.upper) {
+            return Err(EstimationError::Bounds {
+                name: q.name.clone(),
+                lower: q.lower,
+                upper: q.upper,
+            });
+        }
+        if !(q.initial >= q.lower && q.initial <= q.upper) {
+            return Err(EstimationError::InitialOutsideBounds {
+                name: q.name.clone(),
+                initial: q.initial,
+                lower: q.lower,
+                upper: q.upper,
+            });
+        }
+        if q.scale == Scale::Log10 && q.lower <= 0.0 {
+            return Err(EstimationError::LogScaleNonPositive {
+                name: q.name.clone(),
+                lower: q.lower,
+            });
+        }
+    }
+    for c in &config.constraints {
+        dimension(
+            &format!("coefficients of constraint '{}'", c.label),
+            np,
+            c.coefficients.len(),
+        )?;
+        if !(c.coefficients.iter().all(|v| v.is_finite()) && c.lower_bound.is_finite()) {
+            return Err(EstimationError::Invalid(format!(
+                "constraint '{}' has a non-finite number",
+                c.label
+            )));
+        }
+    }
+    if let Some((i, s)) = config
+        .sigma
+        .iter()
+        .enumerate()
+        .find(|(_, s)| !(s.is_finite() && **s > 0.0))
+    {
+        return Err(EstimationError::Invalid(format!(
+            "sigma of residual {i} is {s}; it must be positive"
+        )));
+    }
+    if let Some(g) = &config.noise {
+        dimension("noise group of each residual", nr, g.group_of.len())?;
+        dimension(
+            "noise groups' estimate flags",
+            g.names.len(),
+            g.estimate.len(),
+        )?;
+        if let Some(i) = g.group_of.iter().position(|&k| k >= g.names.len()) {
+            return Err(EstimationError::Invalid(format!(
+                "residual {i} names noise group {} of {}",
+                g.group_of[i],
+                g.names.len()
+            )));
+        }
+    }
+    if let Loss::Huber { delta } = config.loss {
+        if !(delta.is_finite() && delta > 0.0) {
+            return Err(EstimationError::Invalid(format!(
+                "huber delta {delta} must be positive"
+            )));
+        }
+    }
+    if config.starts == 0 || config.max_iter == 0 {
+        return Err(EstimationError::Invalid(
+            "starts and max_iter must be at least 1".into(),
+        ));
+    }
+    solver(
+        config,
+        FeasibleSet::new(DVector::zeros(0), DVector::zeros(0), vec![], &[]),
+    )
+    .map_err(EstimationError::Invalid)?;
+    Ok(())
+}
+
+fn solver(config: &EstimationConfig, feasible: FeasibleSet) -> Result<LevenbergMarquardt, String> {
+    let t = config.tolerances;
+    LevenbergMarquardt::new(config.loss, feasible)
+        .with_tol_gradient(t.gradient)
+        .and_then(|s| s.with_tol_step(t.step))
+        .and_then(|s| s.with_tol_objective(t.objective))
+        .map_err(|e| e.to_string())
+}
+
+/// The argmin problem: theta -> weighted residuals r_i / s_i (s_i the current estimate of the
+/// residual's noise scale, 1 where sigma is fixed) and their Jacobian in theta.
+struct WeightedResiduals<'a> {
+    model: &'a dyn ResidualModel,
+    scales: &'a [Scale],
+    divisor: Vec<f64>,
+}
+
+impl WeightedResiduals<'_> {
+    fn evaluate(
+        &self,
+        theta: &DVector<f64>,
+        jacobian: bool,
+    ) -> Result<Evaluation, argmin::core::Error> {
+        let p = scale::to_natural(self.scales, theta.as_slice());
+        let e = self
+            .model
+            .evaluate(&p, jacobian)
+            .map_err(|e| argmin::core::Error::msg(e.message))?;
+        let n = self.model.n_residuals();
+        if e.residuals.len() != n {
+            return Err(argmin::core::Error::msg(format!(
+                "the model returned {} residuals, expected {n}",
+                e.residuals.len()
+            )));
+        }
+        if let Some(i) = e.residuals.iter().position(|v| !v.is_finite()) {
+            return Err(argmin::core::Error::msg(format!(
+                "residual {i} is not finite at p = {p:?}"
+            )));
+        }
+        Ok(e)
+    }
+}
+
+impl Operator for WeightedResiduals<'_> {
+    type Param = DVector<f64>;
+    type Output = DVector<f64>;
+
+    fn apply(&self, theta: &DVector<f64>) -> Result<DVector<f64>, argmin::core::Error> {
+        let e = self.evaluate(theta, false)?;
+        Ok(e.residuals
+            .component_div(&DVector::from_column_slice(&self.divisor)))
+    }
+}
+
+impl Jacobian for WeightedResiduals<'_> {
+    type Param = DVector<f64>;
+    type Jacobian = DMatrix<f64>;
+
+    fn jacobian(&self, theta: &DVector<f64>) -> Result<DMatrix<f64>, argmin::core::Error> {
+        let e = self.evaluate(theta, true)?;
+        let (n, m) = (self.model.n_residuals(), theta.len());
+        let j = e
+            .jacobian
+            .ok_or_else(|| argmin::core::Error::msg("the model returned no Jacobian"))?;
+        if j.shape() != (n, m) {
+            return Err(argmin::core::Error::msg(format!(
+                "the model returned a {:?} Jacobian, expected ({n}, {m})",
+                j.shape()
+            )));
+        }
+        if !j.iter().all(|v| v.is_finite()) {
+            return Err(argmin::core::Error::msg("the Jacobian is not finite"));
+        }
+        let dp = scale::derivatives(self.scales, theta.as_slice());
+        Ok(DMatrix::from_fn(n, m, |i, k| {
+            j[(i, k)] * dp[k] / self.divisor[i]
+        }))
+    }
+}
+
+/// One start: LM on theta, alternating with the noise-scale update when any scale is estimated.
+fn local_fit(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    feasible: &FeasibleSet,
+    theta0: DVector<f64>,
+) -> Result<LocalFit, String> {
+    let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
+    let n = model.n_residuals();
+    let estimated: Vec<(usize, Vec<usize>)> = match &config.noise {
+        Some(g) => (0..g.names.len())
+            .filter(|&k| g.estimate[k])
+            .map(|k| (k, (0..n).filter(|&i| g.group_of[i] == k).collect()))
+            .collect(),
+        None => vec![],
+    };
+    let n_groups = config.noise.as_ref().map_or(0, |g| g.names.len());
+    let mut noise_scales = vec![1.0; n_groups];
+    let mut problem = WeightedResiduals {
+        model,
+        scales: &scales,
+        divisor: vec![1.0; n],
+    };
+    let mut counters = Counters::default();
+    if !estimated.is_empty() {
+        let raw = problem.apply(&theta0).map_err(|e| e.to_string())?;
+        counters.residual_evaluations += 1;
+        update_noise(
+            config.loss,
+            &estimated,
+            raw.as_slice(),
+            &mut noise_scales,
+            &mut problem.divisor,
+        )?;
+    }
+    let mut theta = theta0;
+    let mut rounds_converged = estimated.is_empty();
+    for _ in 0..NOISE_ROUNDS {
+        let budget = (config.max_iter as u64)
+            .saturating_sub(counters.iterations)
+            .max(1);
+        let lm = solver(config, feasible.clone())?;
+        let result = Executor::new(problem, lm)
+            .configure(|s| s.param(theta.clone()).max_iters(budget).counting(true))
+            .run()
+            .map_err(|e| e.to_string())?;
+        let state: LmState = result.state;
+        let stop = result.solver.termination();
+        problem = result
+            .problem
+            .get_problem()
+            .ok_or_else(|| "the residual problem was lost by the executor".to_string())?;
+        counters.iterations += state.get_iter();
+        let counts = state.get_func_counts();
+        counters.residual_evaluations += counts.get("operator_count").copied().unwrap_or(0);
+        counters.jacobian_evaluations += counts.get("jacobian_count").copied().unwrap_or(0);
+        theta = state
+            .get_param()
+            .cloned()
+            .ok_or("LM returned no parameters")?;
+        let mut r = state
+            .get_residuals()
+            .cloned()
+            .ok_or("LM returned no residuals")?;
+        let mut j = state
+            .get_jacobian()
+            .cloned()
+            .ok_or("LM returned no Jacobian")?;
+        let out_of_budget = counters.iterations >= config.max_iter as u64;
+        if !estimated.is_empty() && !rounds_converged {
+            let old = problem.divisor.clone();
+            let raw: Vec<f64> = r.iter().zip(&old).map(|(v, s)| v * s).collect();
+            let before = noise_scales.clone();
+            update_noise(
+                config.loss,
+                &estimated,
+                &raw,
+                &mut noise_scales,
+                &mut problem.divisor,
+            )?;
+            for i in 0..n {
+                let ratio = old[i] / problem.divisor[i];
+                r[i] *= ratio;
+                j.row_mut(i).scale_mut(ratio);
+            }
+            rounds_converged = estimated.iter().all(|(k, _)| {
+                (noise_scales[*k] - before[*k]).abs() <= NOISE_TOLERANCE * before[*k]
+            });
+        }
+        if rounds_converged || out_of_budget {
+            return Ok(finish(
+                config,
+                &scales,
+                &problem.divisor,
+                theta,
+                r,
+                j,
+                noise_scales,
+                counters,
+                stop,
+                rounds_converged && !out_of_budget,
+                &state,
+            ));
+        }
+    }
+    Err(format!(
+        "noise scales still changing after {NOISE_ROUNDS} alternation rounds"
+    ))
+}
+
+/// Noise scale of every estimated group from the raw residuals, and the per-residual divisors.
+fn update_noise(
+    loss: Loss,
+    estimated: &[(usize, Vec<usize>)],
+    raw: &[f64],
+    noise_scales: &mut [f64],
+    divisor: &mut [f64],
+) -> Result<(), String> {
+    for (k, members) in estimated {
+        let e: Vec<f64> = members.iter().map(|&i| raw[i]).collect();
+        let s = robust::noise_scale(loss, &e);
+        if !(s.is_finite() && s > 0.0) {
+            return Err(format!(
+                "the noise scale of group {k} is estimated as {s} (a perfect fit or no data); \
+                 fix its sigma"
+            ));
+        }
+        noise_scales[*k] = s;
+        for &i in members {
+            divisor[i] = s;
+        }
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    config: &EstimationConfig,
+    scales: &[Scale],
+    divisor: &[f64],
+    theta: DVector<f64>,
+    r: DVector<f64>,
+    j: DMatrix<f64>,
+    noise_scales: Vec<f64>,
+    counters: Counters,
+    stop: Option<Termination>,
+    rounds_converged: bool,
+    state: &LmState,
+) -> LocalFit {
+    let loss = config.loss;
+    let loss_value = loss.objective(r.as_slice());
+    let gradient = j.tr_mul(&r.map(|v| loss.psi(v)));
+    let termination = match (stop, state.get_termination_reason()) {
+        (Some(t), _) => t.text().to_string(),
+        (None, Some(reason)) => reason.text().to_string(),
+        (None, None) => "not terminated".to_string(),
+    };
+    // The damping limit is reached when no step, however short, lowers the loss in double
+    // precision: a (possibly non-smooth, as for l1) local minimum, so it counts as converged.
+    let converged = rounds_converged && stop.is_some();
+    let objective = if noise_estimated(config) {
+        let sigma = residual_sigma(config, divisor);
+        robust::minus_two_log_likelihood(loss, r.as_slice(), &sigma)
+    } else {
+        loss_value
+    };
+    LocalFit {
+        p: scale::to_natural(scales, theta.as_slice()),
+        theta: theta.as_slice().to_vec(),
+        objective,
+        loss_value,
+        residuals: r.as_slice().to_vec(),
+        gradient: gradient.as_slice().to_vec(),
+        jacobian: j,
+        noise_scales,
+        iterations: counters.iterations,
+        residual_evaluations: counters.residual_evaluations,
+        jacobian_evaluations: counters.jacobian_evaluations,
+        termination,
+        converged,
+    }
+}
+
+fn noise_estimated(config: &EstimationConfig) -> bool {
+    config
+        .noise
+        .as_ref()
+        .is_some_and(|g| g.estimate.iter().any(|&e| e))
+}
+
+/// sigma_i of every residual: the fixed one, or the group's estimate.
+fn residual_sigma(config: &EstimationConfig, divisor: &[f64]) -> Vec<f64> {
+    let estimated = |i: usize| {
+        config
+            .noise
+            .as_ref()
+            .is_some_and(|g| g.estimate[g.group_of[i]])
+    };
+    (0..config.sigma.len())
+        .map(|i| {
+            if estimated(i) {
+                divisor[i]
+            } else {
+                config.sigma[i]
+            }
+        })
+        .collect()
+}
+
+fn noise_estimates(config: &EstimationConfig, best: &LocalFit) -> Vec<NoiseEstimate> {
+    let Some(g) = &config.noise else {
+        return vec![];
+    };
+    (0..g.names.len())
+        .filter(|&k| g.estimate[k])
+        .map(|k| {
+            let n = g.group_of.iter().filter(|&&x| x == k).count();
+            let s = best.noise_scales[k];
+            NoiseEstimate {
+                name: g.names[k].clone(),
+                scale: s,
+                std_error: robust::noise_scale_std_error(config.loss, s, n),
+                n,
+            }
+        })
+        .collect()
+}
+
+fn goodness(config: &EstimationConfig, best: &LocalFit, n_noise: usize) -> Goodness {
+    let n = best.residuals.len();
+    let k = config.parameters.len() + n_noise;
+    let divisor: Vec<f64> = match &config.noise {
+        Some(g) => g.group_of.iter().map(|&x| best.noise_scales[x]).collect(),
+        None => vec![1.0; n],
+    };
+    let sigma = residual_sigma(config, &divisor);
+    let m2ll = robust::minus_two_log_likelihood(config.loss, &best.residuals, &sigma);
+    let (nf, kf) = (n as f64, k as f64);
+    let aic = m2ll + 2.0 * kf;
+    Goodness {
+        loss: config.loss.name(),
+        objective: best.objective,
+        minus_two_log_likelihood: m2ll,
+        n,
+        k,
+        aic,
+        aicc: (nf - kf - 1.0 > 0.0).then(|| aic + 2.0 * kf * (kf + 1.0) / (nf - kf - 1.0)),
+        bic: m2ll + kf * nf.ln(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::rngs::StdRng;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Exp, Normal};
+    use std::sync::Mutex;
+
+    type Residuals = dyn Fn(&[f64]) -> Result<(Vec<f64>, DMatrix<f64>), String> + Sync;
+
+    /// A residual model from a closure returning residuals and dr/dp; it records every p it is
+    /// evaluated at.
+    struct Analytic {
+        np: usize,
+        nr: usize,
+        f: Box<Residuals>,
+        visited: Mutex<Vec<Vec<f64>>>,
+    }
+
+    impl Analytic {
+        fn new(np: usize, nr: usize, f: Box<Residuals>) -> Self {
+            Analytic {
+                np,
+                nr,
+                f,
+                visited: Mutex::new(vec![]),
+            }
+        }
+    }
+
+    impl ResidualModel for Analytic {
+        fn n_params(&self) -> usize {
+            self.np
+        }
+        fn n_residuals(&self) -> usize {
+            self.nr
+        }
+        fn evaluate(&self, p: &[f64], jacobian: bool) -> Result<Evaluation, EvaluationError> {
+            if let Ok(mut v) = self.visited.lock() {
+                v.push(p.to_vec());
+            }
+            let (r, j) = (self.f)(p).map_err(|message| EvaluationError { message })?;
+            Ok(Evaluation {
+                residuals: DVector::from_vec(r),
+                jacobian: jacobian.then_some(j),
+            })
+        }
+    }
+
+    fn param(name: &str, initial: f64, lower: f64, upper: f64, scale: Scale) -> ParameterSpace {
+        ParameterSpace {
+            name: name.into(),
+            initial,
+            lower,
+            upper,
+            scale,
+        }
+    }
+
+    fn quiet(_: usize) {}
+
+    /// y = A exp(-k t) at t = 0, 0.2, ..., 10 with Gaussian noise of `sigma`.
+    fn decay_data(a: f64, k: f64, sigma: f64, seed: u64) -> (Vec<f64>, Vec<f64>) {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        let t: Vec<f64> = (0..51).map(|i| 0.2 * i as f64).collect();
+        let y = t
+            .iter()
+            .map(|&t| a * (-k * t).exp() + noise.sample(&mut rng))
+            .collect();
+        (t, y)
+    }
+
+    /// Residuals (A e^{-kt} - y)/s and their Jacobian; failing for k above `k_fail`.
+    fn decay_model(t: Vec<f64>, y: Vec<f64>, s: f64, k_fail: f64) -> Analytic {
+        let n = t.len();
+        Analytic::new(
+            2,
+            n,
+            Box::new(move |p: &[f64]| {
+                let (a, k) = (p[0], p[1]);
+                if k > k_fail {
+                    return Err(format!("integration failed at k = {k}"));
+                }
+                let r = (0..n).map(|i| (a * (-k * t[i]).exp() - y[i]) / s).collect();
+                let j = DMatrix::from_fn(n, 2, |i, c| {
+                    let e = (-k * t[i]).exp();
+                    if c == 0 {
+                        e / s
+                    } else {
+                        -a * t[i] * e / s
+                    }
+                });
+                Ok((r, j))
+            }),
+        )
+    }
+
+    fn decay_config(n: usize) -> EstimationConfig {
+        EstimationConfig::new(
+            vec![
+                param("A", 1.0, 0.1, 10.0, Scale::Lin),
+                param("k", 1.0, 0.01, 10.0, Scale::Log10),
+            ],
+            n,
+        )
+    }
+
+    /// Analytic linearised covariance (X'X)^-1 of (A, k) in natural units,
+    /// X_i = [e^{-kt}, -A t e^{-kt}] / sigma.
+    fn decay_covariance(t: &[f64], a: f64, k: f64, s: f64) -> DMatrix<f64> {
+        let x = DMatrix::from_fn(t.len(), 2, |i, c| {
+            let e = (-k * t[i]).exp();
+            if c == 0 {
+                e / s
+            } else {
+                -a * t[i] * e / s
+            }
+        });
+        x.tr_mul(&x).try_inverse().unwrap()
+    }
+
+    #[test]
+    fn exponential_decay_recovers_truth_with_the_analytic_standard_errors() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        let model = decay_model(t.clone(), y, 0.02, f64::INFINITY);
+        let fit = estimate(&model, &decay_config(t.len()), &quiet).unwrap();
+        let u = &fit.uncertainty;
+        let (a, k) = (fit.best.p[0], fit.best.p[1]);
+        // Truth within 3 SE: a 99.7% event for each parameter under the model's own noise.
+        assert!(
+            (a - 2.0).abs() <= 3.0 * u.parameters[0].std_error,
+            "A = {a}"
+        );
+        assert!(
+            (k - 0.5).abs() <= 3.0 * u.parameters[1].std_error,
+            "k = {k}"
+        );
+        // k is fitted in log10: the delta method maps the theta covariance back exactly to first
+        // order, cov_p = D cov_theta D with J_theta = J_p D, so the natural SE equals the analytic
+        // one up to rounding in a 2x2 inverse of condition ~1e2 (1e-10 is generous).
+        let cov = decay_covariance(&t, a, k, 0.02);
+        for i in 0..2 {
+            let analytic = cov[(i, i)].sqrt();
+            assert!((u.parameters[i].std_error - analytic).abs() <= 1e-10 * analytic);
+        }
+        let rho = cov[(0, 1)] / (cov[(0, 0)] * cov[(1, 1)]).sqrt();
+        assert!((u.correlation[(0, 1)] - rho).abs() < 1e-10);
+        // Chi-square at the optimum: n - p = 49 degrees of freedom, sd sqrt(2*49) ~ 9.9.
+        assert!((fit.best.objective - 49.0).abs() <= 3.0 * 98f64.sqrt());
+        // Log interval: theta +- 1.96 SE mapped, so k's interval is asymmetric around k.
+        let ci = u.parameters[1].ci95;
+        assert!(ci[0] < k && k < ci[1] && (ci[1] - k) > (k - ci[0]));
+        assert!(fit.best.converged && fit.multistart.converged == 1);
+        assert_eq!(fit.goodness.k, 2);
+        assert!(
+            (fit.goodness.bic - fit.goodness.minus_two_log_likelihood - 2.0 * 51f64.ln()).abs()
+                < 1e-9
+        );
+    }
+
+    #[test]
+    fn rosenbrock_least_squares_reaches_one_one() {
+        let model = Analytic::new(
+            2,
+            2,
+            Box::new(|p: &[f64]| {
+                let (x, y) = (p[0], p[1]);
+                let r = vec![10.0 * (y - x * x), 1.0 - x];
+                Ok((
+                    r,
+                    DMatrix::from_row_slice(2, 2, &[-20.0 * x, 10.0, -1.0, 0.0]),
+                ))
+            }),
+        );
+        let mut config = EstimationConfig::new(
+            vec![
+                param("x", -1.2, -5.0, 5.0, Scale::Lin),
+                param("y", 1.0, -5.0, 5.0, Scale::Lin),
+            ],
+            2,
+        );
+        config.max_iter = 500;
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        // Stop at |g| <= 1e-10 (1 + F); the smallest eigenvalue of J'J at (1, 1) is ~0.2, so the
+        // distance to the minimum is below ~5e-10.
+        assert!(
+            (fit.best.p[0] - 1.0).abs() < 1e-8 && (fit.best.p[1] - 1.0).abs() < 1e-8,
+            "{:?}",
+            fit.best.p
+        );
+        assert!(fit.best.converged);
+    }
+
+    /// y = 3 + t exactly, with a <= 2: the optimum is on the bound and b solves the 1-D least
+    /// squares problem sum (b t - t - 1)^2, b = 1 + sum t / sum t^2.
+    #[test]
+    fn optimum_outside_a_bound_ends_on_it_with_the_kkt_gradient_sign() {
+        let t: Vec<f64> = (0..21).map(|i| i as f64 / 20.0).collect();
+        let tt = t.clone();
+        let model = Analytic::new(
+            2,
+            21,
+            Box::new(move |p: &[f64]| {
+                let r = tt
+                    .iter()
+                    .map(|&t| (p[0] + p[1] * t - 3.0 - t) / 0.1)
+                    .collect();
+                Ok((
+                    r,
+                    DMatrix::from_fn(21, 2, |i, c| if c == 0 { 10.0 } else { 10.0 * tt[i] }),
+                ))
+            }),
+        );
+        let config = EstimationConfig::new(
+            vec![
+                param("a", 1.0, 0.0, 2.0, Scale::Lin),
+                param("b", 0.5, 0.1, 10.0, Scale::Log10),
+            ],
+            21,
+        );
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let b = 1.0 + t.iter().sum::<f64>() / t.iter().map(|x| x * x).sum::<f64>();
+        assert_eq!(fit.best.p[0], 2.0);
+        assert!((fit.best.p[1] - b).abs() < 1e-8 * b);
+        assert!(fit.uncertainty.parameters[0].at_bound && !fit.uncertainty.parameters[1].at_bound);
+        // KKT at an upper bound: dF/da < 0 (raising a would lower F), dF/db = 0. A run stopped by
+        // the objective test (reduction <= 1e-10 F, F ~ 800 here) can leave |dF/db| up to
+        // sqrt(2 H_bb 1e-10 F) ~ 0.07 with H_bb ~ 3e4 in log10 b, i.e. 6e-5 of |dF/da| ~ 1100.
+        let g = &fit.best.gradient;
+        assert!(g[0] < 0.0);
+        assert!(g[1].abs() <= 1e-4 * g[0].abs(), "{g:?}");
+        assert!(fit
+            .uncertainty
+            .warnings
+            .iter()
+            .any(|w| w.contains("a is at a bound")));
+    }
+
+    /// min (p1 - 3)^2 + (p2 - 1)^2 subject to p2 - p1 >= 0: the projection of (3, 1) onto the line
+    /// p1 = p2 is (2, 2).
+    fn constrained_fit(scale1: Scale, initial: [f64; 2]) -> (Estimate, Vec<Vec<f64>>) {
+        let model = Analytic::new(
+            2,
+            2,
+            Box::new(|p: &[f64]| {
+                let r = vec![(p[0] - 3.0) / 0.1, (p[1] - 1.0) / 0.1];
+                Ok((r, DMatrix::from_row_slice(2, 2, &[10.0, 0.0, 0.0, 10.0])))
+            }),
+        );
+        let mut config = EstimationConfig::new(
+            vec![
+                param("p1", initial[0], 0.5, 5.0, scale1),
+                param("p2", initial[1], 0.0, 5.0, Scale::Lin),
+            ],
+            2,
+        );
+        config.constraints = vec![LinearInequality {
+            coefficients: vec![-1.0, 1.0],
+            lower_bound: 0.0,
+            label: "p2 - p1 >= 0".into(),
+        }];
+        config.starts = 4;
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let visited = model.visited.lock().unwrap().clone();
+        (fit, visited)
+    }
+
+    #[test]
+    fn active_linear_constraint_holds_at_every_iterate() {
+        // Log p1 with coefficient -1: -10^theta is concave, the linearisation overshoots and the
+        // step has to be shortened. The start (3, 1) breaks the constraint and is projected first.
+        for (scale1, initial) in [
+            (Scale::Lin, [1.0, 4.0]),
+            (Scale::Log10, [1.0, 4.0]),
+            (Scale::Log10, [3.0, 1.0]),
+            (Scale::Lin, [3.0, 1.0]),
+        ] {
+            let (fit, visited) = constrained_fit(scale1, initial);
+            let p = &fit.best.p;
+            assert!((p[1] - p[0]).abs() <= 1e-9, "{scale1:?}: {p:?}");
+            // On an active constraint the gradient never vanishes, so the objective test stops
+            // the run: a reduction <= 1e-10 F (F = 200) along the line, where F rises by 100 s^2
+            // (s the distance along it), leaves s <= sqrt(2e-8 / 100) ~ 1.4e-5.
+            assert!(
+                (p[0] - 2.0).abs() < 1.5e-5 && (p[1] - 2.0).abs() < 1.5e-5,
+                "{scale1:?}: {p:?}"
+            );
+            assert!(fit.constraints[0].active && fit.constraints[0].value >= -1e-9);
+            // Every evaluated point (trial steps included) respects the bounds and the constraint.
+            for q in &visited {
+                assert!(q[1] - q[0] >= -1e-9, "{scale1:?} visited {q:?}");
+                assert!(q[0] >= 0.5 && q[0] <= 5.0 && q[1] >= 0.0 && q[1] <= 5.0);
+            }
+            assert!(fit.starts.iter().all(|s| s.start[1] - s.start[0] >= -1e-9));
+            assert_eq!(fit.multistart.best_hits, 4, "{scale1:?}");
+        }
+    }
+
+    /// y = sin(w t) at t = 0, 0.1, ..., 10 with noise 0.1 and w = 2; w in [0.5, 5].
+    fn sinusoid() -> (Analytic, EstimationConfig, Vec<f64>, Vec<f64>) {
+        let mut rng = StdRng::seed_from_u64(5);
+        let noise = Normal::new(0.0, 0.1).unwrap();
+        let t: Vec<f64> = (0..101).map(|i| 0.1 * i as f64).collect();
+        let y: Vec<f64> = t
+            .iter()
+            .map(|&t| (2.0 * t).sin() + noise.sample(&mut rng))
+            .collect();
+        let (tt, yy) = (t.clone(), y.clone());
+        let model = Analytic::new(
+            1,
+            101,
+            Box::new(move |p: &[f64]| {
+                let r = (0..101)
+                    .map(|i| ((p[0] * tt[i]).sin() - yy[i]) / 0.1)
+                    .collect();
+                let j = DMatrix::from_fn(101, 1, |i, _| tt[i] * (p[0] * tt[i]).cos() / 0.1);
+                Ok((r, j))
+            }),
+        );
+        let mut config = EstimationConfig::new(vec![param("w", 4.0, 0.5, 5.0, Scale::Lin)], 101);
+        config.starts = 20;
+        config.seed = 3;
+        (model, config, t, y)
+    }
+
+    #[test]
+    fn multistart_finds_the_sinusoid_frequency() {
+        let (model, config, t, y) = sinusoid();
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let fit = estimate(&model, &config, &|_| {
+            calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        })
+        .unwrap();
+        assert_eq!(calls.into_inner(), 20);
+        let w = fit.best.p[0];
+        assert!(
+            (w - 2.0).abs() <= 3.0 * fit.uncertainty.parameters[0].std_error,
+            "w = {w}"
+        );
+        // Start 0 (w = 4) lies in another basin: the objective is multimodal.
+        let f0 = fit.multistart.final_values[0].unwrap();
+        assert!(f0 > fit.best.objective + 100.0);
+        // The basin of the global minimum, from a grid scan of the objective independent of LM:
+        // the interval between the local maxima on either side of w_best.
+        let f = |w: f64| {
+            (0..101)
+                .map(|i| (((w * t[i]).sin() - y[i]) / 0.1).powi(2))
+                .sum::<f64>()
+        };
+        let h = 1e-4;
+        let mut lo = w;
+        while lo - h > 0.5 && f(lo - h) > f(lo) {
+            lo -= h;
+        }
+        let mut hi = w;
+        while hi + h < 5.0 && f(hi + h) > f(hi) {
+            hi += h;
+        }
+        let inside = fit
+            .starts
+            .iter()
+            .skip(1)
+            .filter(|s| s.start[0] > lo && s.start[0] < hi)
+            .count();
+        // A scrambled Sobol design in 1-D has one point per stratum of width 4.5/16 among the
+        // first 16 points, so the basin gets about 19 (hi - lo)/4.5 starts; each of them reaches
+        // the best (LM may also carry starts in from outside).
+        let expected = (19.0 * (hi - lo) / 4.5).floor() as usize;
+        assert!(
+            inside + 1 >= expected,
+            "inside {inside}, expected ~{expected}, basin [{lo}, {hi}]"
+        );
+        assert!(
+            fit.multistart.best_hits >= inside && inside >= 1,
+            "hits {}",
+            fit.multistart.best_hits
+        );
+        eprintln!(
+            "sinusoid: basin [{lo:.4}, {hi:.4}], starts inside {inside}, best hits {} of 20, \
+             converged {}",
+            fit.multistart.best_hits, fit.multistart.converged
+        );
+    }
+
+    #[test]
+    fn results_are_identical_for_one_and_two_threads() {
+        let (model, config, _, _) = sinusoid();
+        let run = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| estimate(&model, &config, &quiet).unwrap())
+        };
+        let (a, b) = (run(1), run(2));
+        let bits = |e: &Estimate| -> Vec<u64> {
+            e.starts
+                .iter()
+                .flat_map(|s| {
+                    let f = s.outcome.as_ref().unwrap();
+                    let mut v: Vec<u64> = f.p.iter().map(|x| x.to_bits()).collect();
+                    v.push(f.objective.to_bits());
+                    v.push(f.iterations);
+                    v.push(f.residual_evaluations);
+                    v.extend(s.start.iter().map(|x| x.to_bits()));
+                    v
+                })
+                .collect()
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!(a.multistart.best_index, b.multistart.best_index);
+        assert_eq!(
+            a.uncertainty.parameters[0].std_error.to_bits(),
+            b.uncertainty.parameters[0].std_error.to_bits()
+        );
+    }
+
+    #[test]
+    fn failing_region_is_recorded_and_the_fit_goes_on() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        // Evaluation fails for k > 2: log10 k in (0.30, 1] is 23% of [-2, 1].
+        let model = decay_model(t.clone(), y, 0.02, 2.0);
+        let mut config = decay_config(t.len());
+        config.starts = 12;
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let failed: Vec<&StartRecord> = fit.starts.iter().filter(|s| s.outcome.is_err()).collect();
+        assert!(!failed.is_empty());
+        assert_eq!(fit.multistart.failed, failed.len());
+        for s in &failed {
+            assert!(s.start[1] > 2.0, "failed start {:?}", s.start);
+            assert!(s
+                .outcome
+                .as_ref()
+                .err()
+                .unwrap()
+                .contains("integration failed"));
+        }
+        assert_eq!(
+            fit.multistart
+                .final_values
+                .iter()
+                .filter(|v| v.is_none())
+                .count(),
+            failed.len()
+        );
+        let u = &fit.uncertainty;
+        assert!((fit.best.p[1] - 0.5).abs() <= 3.0 * u.parameters[1].std_error);
+        eprintln!(
+            "failing region: {} of 12 starts failed, best hits {}",
+            failed.len(),
+            fit.multistart.best_hits
+        );
+    }
+
+    /// y = 1 + 2 t, t = i/99, noise 0.1, and +5 (50 sigma) on every 20th point (5%).
+    fn regression_with_outliers(loss: Loss) -> (Estimate, Vec<f64>, Vec<f64>) {
+        let mut rng = StdRng::seed_from_u64(21);
+        let noise = Normal::new(0.0, 0.1).unwrap();
+        let t: Vec<f64> = (0..100).map(|i| i as f64 / 99.0).collect();
+        let y: Vec<f64> = (0..100)
+            .map(|i| {
+                1.0 + 2.0 * t[i] + noise.sample(&mut rng) + if i % 20 == 7 { 5.0 } else { 0.0 }
+            })
+            .collect();
+        let (tt, yy) = (t.clone(), y.clone());
+        let model = Analytic::new(
+            2,
+            100,
+            Box::new(move |p: &[f64]| {
+                let r = (0..100)
+                    .map(|i| (p[0] + p[1] * tt[i] - yy[i]) / 0.1)
+                    .collect();
+                Ok((
+                    r,
+                    DMatrix::from_fn(100, 2, |i, c| if c == 0 { 10.0 } else { 10.0 * tt[i] }),
+                ))
+            }),
+        );
+        let mut config = EstimationConfig::new(
+            vec![
+                param("a", 0.0, -10.0, 10.0, Scale::Lin),
+                param("b", 0.0, -10.0, 10.0, Scale::Lin),
+            ],
+            100,
+        );
+        config.loss = loss;
+        (estimate(&model, &config, &quiet).unwrap(), t, y)
+    }
+
+    #[test]
+    fn robust_losses_resist_gross_outliers_where_l2_does_not() {
+        let (l2, t, y) = regression_with_outliers(Loss::L2);
+        // l2 is ordinary least squares: compare with the closed-form normal equations.
+        let x = DMatrix::from_fn(100, 2, |i, c| if c == 0 { 1.0 } else { t[i] });
+        let ols = (x.tr_mul(&x)).try_inverse().unwrap() * x.tr_mul(&DVector::from_column_slice(&y));
+        assert!((l2.best.p[0] - ols[0]).abs() < 1e-8 && (l2.best.p[1] - ols[1]).abs() < 1e-8);
+        // Five +5 outliers shift the intercept by about 5 * 5 / 100 = 0.25, over 10 of its SEs
+        // (0.02).
+        assert!((l2.best.p[0] - 1.0).abs() > 0.15, "l2 a = {}", l2.best.p[0]);
+        for loss in [Loss::L1, Loss::Huber { delta: HUBER_DELTA }] {
+            let (fit, _, _) = regression_with_outliers(loss);
+            let u = &fit.uncertainty;
+            for (k, truth) in [(0, 1.0), (1, 2.0)] {
+                let est = fit.best.p[k];
+                assert!(
+                    (est - truth).abs() <= 3.0 * u.parameters[k].std_error,
+                    "{loss:?} p{k} = {est}"
+                );
+                // The outliers move a robust estimate by O(SE), far less than the 0.25 of l2.
+                assert!((est - truth).abs() < 0.08, "{loss:?} p{k} = {est}");
+            }
+            assert!(!u.covariance_kind.is_empty());
+            eprintln!(
+                "{}: a = {:.4} +- {:.4}, b = {:.4} +- {:.4} ({}); l2: a = {:.4}, b = {:.4}",
+                loss.name(),
+                fit.best.p[0],
+                u.parameters[0].std_error,
+                fit.best.p[1],
+                u.parameters[1].std_error,
+                fit.best.termination,
+                l2.best.p[0],
+                l2.best.p[1]
+            );
+        }
+        // l1 reaches the minimum of sum |r|: no small move of the estimate lowers it.
+        let (l1, t, y) = regression_with_outliers(Loss::L1);
+        let f = |a: f64, b: f64| {
+            (0..100)
+                .map(|i| ((a + b * t[i] - y[i]) / 0.1).abs())
+                .sum::<f64>()
+        };
+        let (a, b) = (l1.best.p[0], l1.best.p[1]);
+        for (da, db) in [
+            (1e-4, 0.0),
+            (-1e-4, 0.0),
+            (0.0, 1e-4),
+            (0.0, -1e-4),
+            (1e-4, -1e-4),
+            (-1e-4, 1e-4),
+        ] {
+            assert!(f(a + da, b + db) >= f(a, b) - 1e-9);
+        }
+    }
+
+    #[test]
+    fn estimated_gaussian_sigma_recovers_the_noise_level() {
+        let (t, y) = decay_data(2.0, 0.5, 0.05, 17);
+        let n = t.len();
+        // Raw residuals (sigma 1) for the estimated group.
+        let model = decay_model(t.clone(), y.clone(), 1.0, f64::INFINITY);
+        let mut config = decay_config(n);
+        config.noise = Some(NoiseGroups {
+            group_of: vec![0; n],
+            names: vec!["y".into()],
+            estimate: vec![true],
+        });
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let s = &fit.noise[0];
+        assert!(
+            (s.scale - 0.05).abs() <= 3.0 * s.std_error,
+            "sigma = {} +- {}",
+            s.scale,
+            s.std_error
+        );
+        assert!((s.std_error - s.scale / (2.0 * n as f64).sqrt()).abs() < 1e-15);
+        // At the joint optimum sum r^2 = n, so -2 ln L = n + n ln(2 pi sigma^2).
+        let m2ll = n as f64 * (1.0 + (2.0 * std::f64::consts::PI * s.scale * s.scale).ln());
+        assert!((fit.best.objective - m2ll).abs() <= 1e-9 * m2ll.abs());
+        assert_eq!(fit.goodness.k, 3);
+        // One group: the noise scale does not move the optimum, which is that of the fixed-sigma
+        // fit.
+        let fixed = estimate(
+            &decay_model(t, y, 0.05, f64::INFINITY),
+            &decay_config(n),
+            &quiet,
+        )
+        .unwrap();
+        for k in 0..2 {
+            assert!((fit.best.p[k] - fixed.best.p[k]).abs() <= 1e-7 * fixed.best.p[k].abs());
+        }
+        // The SEs scale with the estimated sigma: SE_est / SE_fixed = sigma_hat / 0.05.
+        let ratio =
+            fit.uncertainty.parameters[0].std_error / fixed.uncertainty.parameters[0].std_error;
+        assert!((ratio - s.scale / 0.05).abs() < 1e-6);
+        eprintln!(
+            "gaussian sigma: {:.5} +- {:.5} (truth 0.05)",
+            s.scale, s.std_error
+        );
+    }
+
+    #[test]
+    fn estimated_laplace_scale_and_mixed_groups() {
+        // Laplace noise b = 0.04 as the difference of two Exp(1/b) draws, on a line y = 1 + 2t.
+        let mut rng = StdRng::seed_from_u64(8);
+        let exp = Exp::new(1.0 / 0.04).unwrap();
+        let normal = Normal::new(0.0, 0.05).unwrap();
+        let t: Vec<f64> = (0..200).map(|i| i as f64 / 199.0).collect();
+        // Residuals 0..100: group "fixed" (sigma 0.05 given); 100..200: group "free" (estimated).
+        let y: Vec<f64> = (0..200)
+            .map(|i| {
+                let e = if i < 100 {
+                    normal.sample(&mut rng)
+                } else {
+                    exp.sample(&mut rng) - exp.sample(&mut rng)
+                };
+                1.0 + 2.0 * t[i] + e
+            })
+            .collect();
+        let (tt, yy) = (t.clone(), y.clone());
+        let model = Analytic::new(
+            2,
+            200,
+            Box::new(move |p: &[f64]| {
+                let s = |i: usize| if i < 100 { 0.05 } else { 1.0 };
+                let r = (0..200)
+                    .map(|i| (p[0] + p[1] * tt[i] - yy[i]) / s(i))
+                    .collect();
+                Ok((
+                    r,
+                    DMatrix::from_fn(
+                        200,
+                        2,
+                        |i, c| if c == 0 { 1.0 / s(i) } else { tt[i] / s(i) },
+                    ),
+                ))
+            }),
+        );
+        let mut config = EstimationConfig::new(
+            vec![
+                param("a", 0.0, -10.0, 10.0, Scale::Lin),
+                param("b", 0.0, -10.0, 10.0, Scale::Lin),
+            ],
+            200,
+        );
+        config.loss = Loss::L1;
+        config.sigma = (0..200).map(|i| if i < 100 { 0.05 } else { 1.0 }).collect();
+        config.noise = Some(NoiseGroups {
+            group_of: (0..200).map(|i| usize::from(i >= 100)).collect(),
+            names: vec!["fixed".into(), "free".into()],
+            estimate: vec![false, true],
+        });
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        assert_eq!(fit.noise.len(), 1);
+        let b = &fit.noise[0];
+        assert!(
+            (b.scale - 0.04).abs() <= 3.0 * b.std_error,
+            "b = {} +- {}",
+            b.scale,
+            b.std_error
+        );
+        // Joint optimum: b = mean |e| of its group; and -2 ln L with every constant, by hand.
+        let e: Vec<f64> = (100..200)
+            .map(|i| fit.best.p[0] + fit.best.p[1] * t[i] - y[i])
+            .collect();
+        let mean_abs = e.iter().map(|v| v.abs()).sum::<f64>() / 100.0;
+        assert!((b.scale - mean_abs).abs() <= 1e-8 * mean_abs);
+        let fixed_part: f64 = (0..100)
+            .map(|i| {
+                2.0 * ((fit.best.p[0] + fit.best.p[1] * t[i] - y[i]) / 0.05).abs()
+                    + 2.0 * (0.1f64).ln()
+            })
+            .sum();
+        let m2ll = fixed_part + 2.0 * 100.0 + 200.0 * (2.0 * b.scale).ln();
+        assert!(
+            (fit.best.objective - m2ll).abs() <= 1e-7 * m2ll.abs(),
+            "{} vs {m2ll}",
+            fit.best.objective
+        );
+        assert_eq!(fit.goodness.k, 3);
+        eprintln!(
+            "laplace scale: {:.5} +- {:.5} (truth 0.04)",
+            b.scale, b.std_error
+        );
+    }
+
+    #[test]
+    fn invalid_configurations_name_the_parameter() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        let model = decay_model(t.clone(), y, 0.02, f64::INFINITY);
+        let base = decay_config(t.len());
+        let with = |f: &dyn Fn(&mut EstimationConfig)| {
+            let mut c = base.clone();
+            f(&mut c);
+            estimate(&model, &c, &quiet).err().unwrap()
+        };
+        let e = with(&|c| c.parameters[0].upper = 0.05);
+        assert!(
+            matches!(&e, EstimationError::Bounds { name, .. } if name == "A"),
+            "{e}"
+        );
+        let e = with(&|c| c.parameters[1].initial = 20.0);
+        assert!(
+            matches!(&e, EstimationError::InitialOutsideBounds { name, .. } if name == "k"),
+            "{e}"
+        );
+        let e = with(&|c| c.parameters[1].lower = 0.0);
+        assert!(
+            matches!(&e, EstimationError::LogScaleNonPositive { name, .. } if name == "k"),
+            "{e}"
+        );
+        assert!(e.to_string().contains("parameter k"));
+        let e = with(&|c| c.sigma.pop().map(|_| ()).unwrap_or(()));
+        assert!(matches!(
+            e,
+            EstimationError::Dimension {
+                expected: 51,
+                found: 50,
+                ..
+            }
+        ));
+        let e = with(&|c| c.tolerances.step = 2.0);
+        assert!(e.to_string().contains("step tolerance"));
+        let e = with(&|c| c.loss = Loss::Huber { delta: -1.0 });
+        assert!(e.to_string().contains("huber delta"));
+    }
+}

@@ -1,0 +1,171 @@
+//! Multistart: the start design inside the bounds (optimiser's scale) and the parallel local runs.
+//!
+//! Start 0 is the caller's `initial`; the others come from a Sobol sequence (Joe & Kuo 2008
+//! direction numbers) scrambled by a seeded random digital shift (each coordinate's 32-bit integer
+//! XOR-ed with one random word per dimension, which keeps the net's stratification; Owen 2003), or
+//! from a seeded Latin hypercube (McKay, Beckman & Conover 1979).
+//!
+//! Reproducibility: the design is drawn before any run, from one seeded generator; each run
+//! depends only on its start; rayon's indexed `collect` keeps start order. So the outcome is
+//! bit-for-bit the same for any number of threads.
+
+use rand::rngs::StdRng;
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rayon::prelude::*;
+use sobol::params::JoeKuoD6;
+use sobol::{Sobol, SobolParams};
+
+/// How the starts after the first are spread over the box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Design {
+    /// Scrambled Sobol points (digital shift).
+    Sobol,
+    /// Latin hypercube: one point per stratum of every coordinate.
+    LatinHypercube,
+}
+
+/// `count` points of the unit cube [0, 1)^dim.
+pub fn unit_design(
+    design: Design,
+    count: usize,
+    dim: usize,
+    seed: u64,
+) -> Result<Vec<Vec<f64>>, String> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    match design {
+        Design::Sobol => {
+            let params = JoeKuoD6::standard();
+            if dim > params.max_dims() {
+                return Err(format!(
+                    "the Sobol design supports at most {} parameters, got {dim}",
+                    params.max_dims()
+                ));
+            }
+            let shift: Vec<u32> = (0..dim).map(|_| rng.random()).collect();
+            // 2^-32: maps a 32-bit word to [0, 1); +0.5 centres it in its cell.
+            let unit = 1.0 / 4294967296.0;
+            Ok(Sobol::<u32>::new(dim.max(1), &params)
+                .take(count)
+                .map(|x| {
+                    (0..dim)
+                        .map(|k| ((x[k] ^ shift[k]) as f64 + 0.5) * unit)
+                        .collect()
+                })
+                .collect())
+        }
+        Design::LatinHypercube => {
+            let mut points = vec![vec![0.0; dim]; count];
+            for k in 0..dim {
+                let mut strata: Vec<usize> = (0..count).collect();
+                strata.shuffle(&mut rng);
+                for (i, point) in points.iter_mut().enumerate() {
+                    let u: f64 = rng.random();
+                    point[k] = (strata[i] as f64 + u) / count as f64;
+                }
+            }
+            Ok(points)
+        }
+    }
+}
+
+/// The starts in the optimiser's scale: `initial` first, then `starts - 1` design points mapped
+/// into [lower, upper].
+pub fn start_points(
+    design: Design,
+    starts: usize,
+    initial: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+    seed: u64,
+) -> Result<Vec<Vec<f64>>, String> {
+    let mut points = vec![initial.to_vec()];
+    if starts > 1 {
+        for u in unit_design(design, starts - 1, initial.len(), seed)? {
+            points.push(
+                u.iter()
+                    .enumerate()
+                    .map(|(k, &x)| lower[k] + x * (upper[k] - lower[k]))
+                    .collect(),
+            );
+        }
+    }
+    Ok(points)
+}
+
+/// Runs `run` on every start in parallel, calling `progress` with the number of finished starts
+/// each time one finishes; results come back in start order.
+pub fn run_all<T: Send>(
+    starts: &[Vec<f64>],
+    run: impl Fn(usize, &[f64]) -> T + Sync,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Vec<T> {
+    let finished = std::sync::atomic::AtomicUsize::new(0);
+    starts
+        .par_iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let out = run(i, s);
+            let done = finished.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+            progress(done);
+            out
+        })
+        .collect()
+}
+
+/// Index of the smallest finite value, the lowest index on ties.
+pub fn best_index(values: &[Option<f64>]) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for (i, v) in values.iter().enumerate() {
+        if let Some(v) = *v {
+            if v.is_finite() && best.is_none_or(|(_, b)| v < b) {
+                best = Some((i, v));
+            }
+        }
+    }
+    best.map(|(i, _)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sobol_design_is_stratified_seeded_and_inside_the_box() {
+        // A digital shift keeps the (0, m, 1)-net property per coordinate: the first 16 points put
+        // exactly one point in each interval [i/16, (i+1)/16).
+        let a = unit_design(Design::Sobol, 16, 3, 7).unwrap();
+        for k in 0..3 {
+            let mut cells: Vec<usize> = a.iter().map(|p| (p[k] * 16.0) as usize).collect();
+            cells.sort();
+            assert_eq!(cells, (0..16).collect::<Vec<_>>());
+        }
+        assert_eq!(a, unit_design(Design::Sobol, 16, 3, 7).unwrap());
+        assert_ne!(a, unit_design(Design::Sobol, 16, 3, 8).unwrap());
+        let s = start_points(Design::Sobol, 9, &[0.5, 5.0], &[0.0, 1.0], &[1.0, 10.0], 1).unwrap();
+        assert_eq!(s.len(), 9);
+        assert_eq!(s[0], vec![0.5, 5.0]);
+        assert!(s
+            .iter()
+            .all(|p| p[0] >= 0.0 && p[0] < 1.0 && p[1] >= 1.0 && p[1] < 10.0));
+    }
+
+    #[test]
+    fn latin_hypercube_has_one_point_per_stratum() {
+        let a = unit_design(Design::LatinHypercube, 10, 4, 3).unwrap();
+        for k in 0..4 {
+            let mut cells: Vec<usize> = a.iter().map(|p| (p[k] * 10.0) as usize).collect();
+            cells.sort();
+            assert_eq!(cells, (0..10).collect::<Vec<_>>());
+        }
+    }
+
+    #[test]
+    fn best_index_breaks_ties_by_index() {
+        assert_eq!(
+            best_index(&[Some(2.0), None, Some(1.0), Some(1.0)]),
+            Some(2)
+        );
+        assert_eq!(best_index(&[None, Some(f64::NAN)]), None);
+    }
+}
