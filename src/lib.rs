@@ -5,7 +5,11 @@
 //! `report`; `cli` wires them together.
 
 pub mod model;
+pub mod objective;
+pub mod cli;
 pub mod estimate;
+pub mod fit;
 pub mod ode;
 pub mod problem;
 pub mod report;
+pub mod stiffness;

@@ -1,8 +1,33 @@
 //! Integrators: `simulate(problem, method, options) -> Trajectory` (states, and forward
 //! sensitivities when asked, at the sample times, with counters), or an [`IntegrationError`]
 //! as a value. The rest of `ident` sees only the types of this file.
+//!
+//! The methods are written here rather than wrapped from a library so that the band LU, the
+//! exact counters, the sensitivity stages that reuse the Newton factorisation and the discrete
+//! adjoint all see the method's internals:
+//! - [`dopri5`]: Dormand-Prince 5(4), explicit, for non-stiff models;
+//! - [`esdirk5`]: Kennedy & Carpenter's ESDIRK5(4)7L[2]SA2, L-stable, for stiff models;
+//! - [`linear_solver`]: dense and band LU of the Newton matrix;
+//! - [`error_norm`], [`step_size`], [`sample_output`], [`augmented_system`]: what both share.
+
+mod augmented_system;
+pub mod dopri5;
+pub mod error_norm;
+pub mod esdirk5;
+pub mod linear_solver;
+mod sample_output;
+mod step_size;
+
+#[cfg(test)]
+mod rooted_trees;
+#[cfg(test)]
+mod test_problems;
+#[cfg(test)]
+mod tests;
 
 use crate::model::Model;
+use augmented_system::AugmentedSystem;
+use sample_output::SampleOutput;
 
 /// An integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -196,4 +221,128 @@ impl DenseOutput {
             }
         }
     }
+}
+
+/// Integrates `problem` with `method`, giving the states (and the sensitivities, when seeds are
+/// given) at every sample time, or the failure as a value. Never panics on any input: lengths,
+/// finiteness and the order of the sample times are checked first (`BadProblem`).
+///
+/// The integration runs from t0 to the last sample time, stopping and restarting exactly at
+/// every `Model::breakpoints` time inside that interval, so that no step straddles a kink.
+pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -> Result<Trajectory, IntegrationError> {
+    let bad = |message: String| IntegrationError {
+        t: problem.t0,
+        reason: FailureReason::BadProblem(message),
+        stats: Stats::default(),
+    };
+    validate(problem, options).map_err(bad)?;
+
+    let info = problem.model.info();
+    let n = info.n_states();
+    let mut sys = AugmentedSystem::new(problem.model, problem.p, problem.sensitivities, n);
+    let m = sys.m;
+    let mut y = vec![0.0; sys.len()];
+    sys.initial_value(problem.x0, &mut y);
+    let mut out = SampleOutput::new(problem.t_out, n, m, options.keep_dense);
+    out.record_point(problem.t0, &y);
+
+    let result = match problem.t_out.last() {
+        Some(&t_last) if t_last > problem.t0 && n > 0 => {
+            let bounds = segment_bounds(problem.t0, t_last, problem.model.breakpoints(problem.p));
+            match method {
+                Method::Dopri5 => dopri5::integrate(&mut sys, options, &bounds, &mut y, &mut out),
+                Method::Esdirk5 => esdirk5::integrate(&mut sys, options, &bounds, &mut y, &mut out),
+            }
+        }
+        // Nothing to integrate: every sample is at t0, or the model has no states (its
+        // trajectory is empty at every time).
+        _ => {
+            if let Some(&t_last) = problem.t_out.last() {
+                out.record_point(t_last, &y);
+            }
+            Ok(())
+        }
+    };
+    let stats = sys.stats;
+    result.map_err(|(t, reason)| IntegrationError { t, reason, stats })?;
+    Ok(Trajectory {
+        method,
+        t: problem.t_out.to_vec(),
+        n_states: n,
+        states: out.states,
+        n_sens: m,
+        sensitivities: out.sensitivities,
+        stats,
+        dense: out.dense,
+    })
+}
+
+/// The problem's shape and values, checked before any model call.
+fn validate(problem: &OdeProblem, options: &SolverOptions) -> Result<(), String> {
+    let info = problem.model.info();
+    let (n, np) = (info.n_states(), info.n_parameters());
+    if problem.x0.len() != n {
+        return Err(format!("x0 has {} values, the model has {n} states", problem.x0.len()));
+    }
+    if problem.p.len() != np {
+        return Err(format!("p has {} values, the model has {np} parameters", problem.p.len()));
+    }
+    if !problem.t0.is_finite() {
+        return Err(format!("t0 = {} is not finite", problem.t0));
+    }
+    if let Some(i) = problem.x0.iter().position(|v| !v.is_finite()) {
+        return Err(format!("x0[{i}] = {} is not finite", problem.x0[i]));
+    }
+    if let Some(i) = problem.p.iter().position(|v| !v.is_finite()) {
+        return Err(format!("p[{i}] = {} is not finite", problem.p[i]));
+    }
+    let mut previous = problem.t0;
+    for (k, &t) in problem.t_out.iter().enumerate() {
+        if !t.is_finite() {
+            return Err(format!("sample time {k} is {t}"));
+        }
+        if t < problem.t0 {
+            return Err(format!("sample time {k} = {t} is before t0 = {}", problem.t0));
+        }
+        if t < previous {
+            return Err(format!("sample times decrease at {k}: {t} after {previous}"));
+        }
+        previous = t;
+    }
+    if !(options.rtol > 0.0 && options.rtol.is_finite()) {
+        return Err(format!("rtol must be positive and finite, got {}", options.rtol));
+    }
+    if !(options.atol >= 0.0 && options.atol.is_finite()) {
+        return Err(format!("atol must be non-negative and finite, got {}", options.atol));
+    }
+    if let Some(seeds) = problem.sensitivities {
+        if seeds.s0.len() != seeds.dp.len() {
+            return Err(format!("{} initial sensitivities but {} parameter directions", seeds.s0.len(), seeds.dp.len()));
+        }
+        for (j, (s0, dp)) in seeds.s0.iter().zip(&seeds.dp).enumerate() {
+            if s0.len() != n {
+                return Err(format!("sensitivity direction {j}: s0 has {} values, the model has {n} states", s0.len()));
+            }
+            if dp.len() != np {
+                return Err(format!("sensitivity direction {j}: dp has {} values, the model has {np} parameters", dp.len()));
+            }
+            if s0.iter().chain(dp).any(|v| !v.is_finite()) {
+                return Err(format!("sensitivity direction {j} has a non-finite value"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `[t0, b_1, .., b_k, t_last]`: the breakpoints strictly inside (t0, t_last), sorted, repeated
+/// ones once; non-finite ones are ignored.
+fn segment_bounds(t0: f64, t_last: f64, mut breakpoints: Vec<f64>) -> Vec<f64> {
+    breakpoints.retain(|b| b.is_finite() && *b > t0 && *b < t_last);
+    breakpoints.sort_by(f64::total_cmp);
+    breakpoints.dedup();
+    let mut bounds = Vec::with_capacity(breakpoints.len() + 2);
+    bounds.push(t0);
+    bounds.extend(breakpoints);
+    bounds.push(t_last);
+    bounds
 }

@@ -15,6 +15,9 @@ mod markdown;
 mod numbers;
 mod plots;
 mod residuals_csv;
+pub mod summary;
+pub mod stiffness;
+pub mod table;
 
 use std::path::{Path, PathBuf};
 

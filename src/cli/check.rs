@@ -1,0 +1,91 @@
+//! `ident check [P.toml ...]`: regression test of recovered parameters against `[expect]`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+
+use crate::fit::{self, Overrides};
+use crate::problem::{Expectation, Problem};
+use crate::report::stiffness::sig;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Problem files (default: every problems/*.toml that has [expect])
+    problems: Vec<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<ExitCode> {
+    let paths = if args.problems.is_empty() { shipped()? } else { args.problems };
+    let (mut passed, mut failed) = (0usize, 0usize);
+    for path in &paths {
+        let problem = Problem::load(path)?;
+        if problem.expect.is_empty() {
+            println!("{}: no [expect], skipped", path.display());
+            continue;
+        }
+        let run = match fit::fit(&problem, Overrides::default(), &|_| {}) {
+            Ok(run) => run,
+            Err(e) => {
+                println!("{}: FAIL: {e}", problem.name);
+                failed += problem.expect.len();
+                continue;
+            }
+        };
+        let estimated = problem.estimated();
+        for expectation in &problem.expect {
+            let got = estimated
+                .iter()
+                .zip(&run.estimate.best.p)
+                .find(|(p, _)| p.name == expectation.name)
+                .map(|(_, &v)| v)
+                .or_else(|| run.estimate.noise.iter().find(|n| n.name == expectation.name).map(|n| n.scale));
+            let verdict = got.map(|g| judge(expectation, g));
+            let ok = verdict.as_ref().is_some_and(|v| v.0);
+            if ok { passed += 1 } else { failed += 1 }
+            match (got, verdict) {
+                (Some(g), Some((ok, rel, tol))) => println!(
+                    "{:<10} {:<10} expected {:>12}  got {:>12}  rel.err {:>10}  tol {:<14} {}",
+                    problem.name,
+                    expectation.name,
+                    sig(expectation.value),
+                    sig(g),
+                    format!("{rel:.2e}"),
+                    tol,
+                    if ok { "ok" } else { "FAIL" }
+                ),
+                _ => println!("{:<10} {:<10} is not estimated by the problem: FAIL", problem.name, expectation.name),
+            }
+        }
+    }
+    println!("{passed} passed, {failed} failed");
+    Ok(if failed == 0 { ExitCode::SUCCESS } else { ExitCode::from(1) })
+}
+
+/// (ok, relative error, tolerance text): within rtol relative or atol absolute, whichever is given.
+fn judge(e: &Expectation, got: f64) -> (bool, f64, String) {
+    let err = (got - e.value).abs();
+    let rel = if e.value != 0.0 { err / e.value.abs() } else { err };
+    let by_rtol = e.rtol.map(|r| rel <= r);
+    let by_atol = e.atol.map(|a| err <= a);
+    let ok = by_rtol.unwrap_or(false) || by_atol.unwrap_or(false);
+    let tol = match (e.rtol, e.atol) {
+        (Some(r), Some(a)) => format!("rtol {r:e} atol {a:e}"),
+        (Some(r), None) => format!("rtol {r:e}"),
+        (None, Some(a)) => format!("atol {a:e}"),
+        (None, None) => "none".to_string(),
+    };
+    (ok && got.is_finite(), rel, tol)
+}
+
+/// Every problems/*.toml with an [expect] table, sorted.
+fn shipped() -> Result<Vec<PathBuf>> {
+    let dir = std::path::Path::new("problems");
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .with_context(|| format!("{}: cannot list the shipped problems", dir.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    paths.sort();
+    Ok(paths)
+}

@@ -1,0 +1,86 @@
+//! The command line: a thin layer that parses arguments, calls the library, and turns every
+//! failure into one line on stderr with exit status 1 (2 for wrong usage, from clap).
+
+mod check;
+mod fit;
+mod models;
+mod simulate;
+mod stiffness;
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "ident", version, about = "System identification of grey-box ODE models")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Estimate the parameters; writes fit.json, report.md, SVG plots and residuals.csv
+    Fit(fit::Args),
+    /// Run the model at the problem's parameter values and write the observables as CSV
+    Simulate(simulate::Args),
+    /// Jacobian eigenvalues, stiffness ratio and the integrator it would pick, with the reason
+    Stiffness(stiffness::Args),
+    /// Fit every problem with [expect] (or those named) and compare the estimates
+    Check(check::Args),
+    /// List the built-in models, or describe one
+    Models(models::Args),
+}
+
+pub fn main() -> ExitCode {
+    std::panic::set_hook(Box::new(|info| {
+        // A panic is a bug in ident, never the user's fault: say so in one line, no backtrace.
+        let what = info.payload().downcast_ref::<&str>().map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+        eprintln!("error: internal error{at}: {what} (this is a bug in ident)");
+    }));
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(e.exit_code().clamp(0, 255) as u8);
+        }
+    };
+    let result = match cli.command {
+        Command::Fit(a) => fit::run(a),
+        Command::Simulate(a) => simulate::run(a),
+        Command::Stiffness(a) => stiffness::run(a),
+        Command::Check(a) => check::run(a),
+        Command::Models(a) => models::run(a),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {}", one_line(&format!("{e:#}")));
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// Joins a message onto one line: the contract promises a one-line cause.
+fn one_line(message: &str) -> String {
+    message.split('\n').map(str::trim).filter(|s| !s.is_empty()).collect::<Vec<_>>().join(" ")
+}
+
+/// Whether long work may draw a progress bar: only on a terminal and without --quiet.
+fn show_progress(quiet: bool) -> bool {
+    !quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal()
+}
+
+/// A path as the user wrote it relative to the current directory, for messages and reports.
+fn shown(path: &std::path::Path) -> String {
+    path.display().to_string()
+}
+
+fn default_out_dir(problem: &crate::problem::Problem) -> PathBuf {
+    problem.report_out.clone().unwrap_or_else(|| PathBuf::from("reports").join(&problem.name))
+}

@@ -1,0 +1,69 @@
+//! `ident models [NAME]`
+
+use std::process::ExitCode;
+
+use anyhow::Result;
+
+use crate::model::{self, ModelInfo, OptionKind, Quantity};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// A model kind to describe
+    name: Option<String>,
+}
+
+pub fn run(args: Args) -> Result<ExitCode> {
+    match args.name {
+        None => {
+            for kind in model::KINDS {
+                let info = model::describe(kind)?;
+                println!("{kind:<16} {}", info.title);
+            }
+        }
+        Some(name) => print!("{}", describe(&model::describe(&name)?)),
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn describe(info: &ModelInfo) -> String {
+    let mut s = format!("{}: {}\n", info.kind, info.title);
+    let table = |s: &mut String, heading: &str, rows: &[Quantity], with_default: bool| {
+        if rows.is_empty() {
+            return;
+        }
+        s.push_str(&format!("\n{heading}:\n"));
+        for q in rows {
+            let default = if with_default { format!("{:<12}", fmt_number(q.default)) } else { String::new() };
+            s.push_str(&format!("  {:<12} {default} {:<14} {}\n", q.name, unit(&q.unit), q.description));
+        }
+    };
+    table(&mut s, "states (initial value, unit)", &info.states, true);
+    table(&mut s, "parameters (default, unit)", &info.parameters, true);
+    table(&mut s, "constants (default, unit)", &info.constants, true);
+    if !info.options.is_empty() {
+        s.push_str("\noptions (default, values):\n");
+        for o in &info.options {
+            let values = match &o.kind {
+                OptionKind::Choice(c) => c.iter().map(|v| format!("\"{v}\"")).collect::<Vec<_>>().join(" | "),
+                OptionKind::Integer { min } => format!("integer >= {min}"),
+            };
+            s.push_str(&format!("  {:<12} {:<12} {:<24} {}\n", o.name, o.default.to_string(), values, o.description));
+        }
+    }
+    s.push_str("\noutputs (every state is an output too):\n");
+    for q in &info.outputs {
+        s.push_str(&format!("  {:<12} {:<14} {}\n", q.name, unit(&q.unit), q.description));
+    }
+    if info.outputs.is_empty() {
+        s.push_str("  (the states only)\n");
+    }
+    s
+}
+
+fn unit(u: &str) -> String {
+    if u.is_empty() { "-".to_string() } else { format!("[{u}]") }
+}
+
+pub(crate) fn fmt_number(v: f64) -> String {
+    if v == 0.0 || (1e-3..1e6).contains(&v.abs()) { format!("{v}") } else { format!("{v:e}") }
+}

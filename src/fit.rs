@@ -1,0 +1,201 @@
+//! The fit of a problem: pick each experiment's integrator, turn the problem into an estimation
+//! configuration and a residual model, run the multistart estimator, and evaluate the model at
+//! the estimate. What `ident fit` and `ident check` share.
+
+use std::time::Instant;
+
+use crate::estimate::{
+    self, Estimate, EstimationConfig, EstimationError, LinearInequality, Loss, NoiseGroups, ParameterSpace,
+};
+use crate::objective::{self, Differentiation, Layout, Prediction, ProblemResiduals};
+use crate::ode::{Method, Stats};
+use crate::problem::{self, GradientKind, IntegratorChoice, Problem, ProblemError, Sense, Sigma, Target};
+use crate::stiffness::{StiffnessAnalysis, StiffnessError};
+
+/// Command-line overrides of the problem's `[fit]` table.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Overrides {
+    pub starts: Option<usize>,
+    pub seed: Option<u64>,
+    pub gradient: Option<GradientKind>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum FitError {
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    #[error("experiment \"{experiment}\": stiffness analysis at the initial values: {source}")]
+    Stiffness { experiment: String, source: StiffnessError },
+    #[error("{0}")]
+    Estimation(#[from] EstimationError),
+    #[error("the problem has no estimated parameters: nothing to fit")]
+    NothingToFit,
+    #[error("--gradient adjoint: adjoint gradients are not available in this version; use forward or fd")]
+    AdjointUnavailable,
+    #[error("at the estimate: {0}")]
+    Final(String),
+}
+
+/// Everything a report needs about a finished fit.
+pub struct FitRun {
+    pub estimate: Estimate,
+    /// Per experiment: the integrator used and the stiffness analysis at the initial values.
+    pub methods: Vec<Method>,
+    pub analyses: Vec<StiffnessAnalysis>,
+    /// Per experiment: the observables at the estimate.
+    pub predictions: Vec<Prediction>,
+    /// Weighted residuals at the estimate, in the order of `objective::slots`.
+    pub residuals: Vec<f64>,
+    pub slots: Vec<objective::Slot>,
+    /// Integrator work of the whole fit (every start, every evaluation).
+    pub work: Stats,
+    pub gradient: GradientKind,
+    pub starts: usize,
+    pub seed: u64,
+    pub wall_s: f64,
+}
+
+/// Fits `problem`; `progress` is called with the number of finished starts.
+pub fn fit(problem: &Problem, overrides: Overrides, progress: &(dyn Fn(usize) + Sync)) -> Result<FitRun, FitError> {
+    let clock = Instant::now();
+    problem.require_data()?;
+    let gradient = overrides.gradient.unwrap_or(problem.fit.gradient);
+    let differentiation = match gradient {
+        GradientKind::Forward => Differentiation::Forward,
+        GradientKind::Fd => Differentiation::FiniteDifferences,
+        GradientKind::Adjoint => return Err(FitError::AdjointUnavailable),
+    };
+    let estimated = problem.estimated();
+    if estimated.is_empty() {
+        return Err(FitError::NothingToFit);
+    }
+
+    // The stiffness analysis at the initial values decides "auto" and goes into the report.
+    let layout = Layout::new(problem);
+    let initial: Vec<f64> = estimated.iter().map(|p| p.initial).collect();
+    let mut methods = Vec::new();
+    let mut analyses = Vec::new();
+    for exp in &problem.experiments {
+        let (p, x0) = layout.apply(exp, &initial);
+        let analysis = objective::analyse(problem, exp, &p, &x0)
+            .map_err(|source| FitError::Stiffness { experiment: exp.name.clone(), source })?;
+        methods.push(match problem.solver.integrator {
+            IntegratorChoice::Auto => analysis.integrator,
+            IntegratorChoice::Method(m) => m,
+        });
+        analyses.push(analysis);
+    }
+
+    let residual_model = ProblemResiduals::new(problem, methods.clone(), differentiation);
+    let starts = overrides.starts.unwrap_or(problem.fit.starts);
+    let seed = overrides.seed.unwrap_or(problem.fit.seed);
+    let config = configuration(problem, &residual_model, starts, seed);
+    let estimate = estimate::estimate(&residual_model, &config, progress)?;
+
+    let predictions = residual_model.predictions(&estimate.best.p, false).map_err(FitError::Final)?;
+    let residuals = residual_model.residuals(&predictions);
+    Ok(FitRun {
+        estimate,
+        methods,
+        analyses,
+        predictions,
+        residuals,
+        slots: residual_model.slots().to_vec(),
+        work: residual_model.work(),
+        gradient,
+        starts,
+        seed,
+        wall_s: clock.elapsed().as_secs_f64(),
+    })
+}
+
+/// The estimator's view of the problem: parameter spaces, constraints, loss, noise groups.
+fn configuration(problem: &Problem, residuals: &ProblemResiduals, starts: usize, seed: u64) -> EstimationConfig {
+    let estimated = problem.estimated();
+    let parameters: Vec<ParameterSpace> = estimated
+        .iter()
+        .map(|p| ParameterSpace {
+            name: p.name.clone(),
+            initial: p.initial,
+            // Estimated parameters always have bounds (checked when the problem was loaded).
+            lower: p.lower.unwrap_or(f64::NEG_INFINITY),
+            upper: p.upper.unwrap_or(f64::INFINITY),
+            scale: match p.scale {
+                problem::Scale::Lin => estimate::Scale::Lin,
+                problem::Scale::Log => estimate::Scale::Log10,
+            },
+        })
+        .collect();
+    let mut config = EstimationConfig::new(parameters, residuals.slots().len());
+    config.constraints = problem.constraints.iter().map(|c| inequality(problem, c)).collect();
+    config.loss = match problem.fit.loss {
+        problem::Loss::L2 => Loss::L2,
+        problem::Loss::L1 => Loss::L1,
+        problem::Loss::Huber => Loss::Huber { delta: problem.fit.huber_delta },
+    };
+    config.noise = noise_groups(problem, residuals.slots());
+    config.sigma = residuals.sigmas();
+    config.starts = starts;
+    config.seed = seed;
+    config.max_iter = problem.fit.max_iter;
+    config
+}
+
+/// `sum c_i p_i (>= | <=) b` as `a . theta >= b` over the estimated parameters; fixed listed
+/// parameters move to the right-hand side.
+fn inequality(problem: &Problem, c: &problem::Constraint) -> LinearInequality {
+    let estimated = problem.estimated();
+    let sign = match c.sense {
+        Sense::Ge => 1.0,
+        Sense::Le => -1.0,
+    };
+    let mut coefficients = vec![0.0; estimated.len()];
+    let mut bound = c.rhs;
+    for (name, coeff) in &c.terms {
+        match estimated.iter().position(|p| &p.name == name) {
+            Some(k) => coefficients[k] += coeff,
+            None => {
+                let value = problem.parameters.iter().find(|p| &p.name == name).map_or(0.0, |p| p.initial);
+                bound -= coeff * value;
+            }
+        }
+    }
+    LinearInequality {
+        coefficients: coefficients.into_iter().map(|a| sign * a).collect(),
+        lower_bound: sign * bound,
+        label: c.expr.clone(),
+    }
+}
+
+/// One noise group per output whose sigma is estimated (shared by the experiments observing it),
+/// and one for all fixed-sigma residuals.
+fn noise_groups(problem: &Problem, slots: &[objective::Slot]) -> Option<NoiseGroups> {
+    let mut names: Vec<String> = Vec::new();
+    let mut group_of = Vec::with_capacity(slots.len());
+    for s in slots {
+        let obs = &problem.experiments[s.experiment].observables[s.observable];
+        let name = match obs.sigma {
+            Sigma::Estimate => format!("sigma.{}", obs.output),
+            Sigma::Fixed(_) => String::new(),
+        };
+        let g = match names.iter().position(|n| *n == name) {
+            Some(g) => g,
+            None => {
+                names.push(name);
+                names.len() - 1
+            }
+        };
+        group_of.push(g);
+    }
+    let estimate: Vec<bool> = names.iter().map(|n| !n.is_empty()).collect();
+    if !estimate.iter().any(|&e| e) {
+        return None;
+    }
+    let names = names.into_iter().map(|n| if n.is_empty() { "fixed sigma".to_string() } else { n }).collect();
+    Some(NoiseGroups { group_of, names, estimate })
+}
+
+/// The estimated parameter's target, for reports.
+pub fn is_initial_state(target: &Target) -> bool {
+    matches!(target, Target::InitialState(_))
+}

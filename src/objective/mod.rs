@@ -1,0 +1,308 @@
+//! From parameters to weighted residuals: run every experiment of a problem, compare its
+//! observables with the data, and differentiate the residuals with respect to the estimated
+//! parameters (forward sensitivities, or central finite differences).
+//!
+//! r_i = (y_i - data_i) / sigma_i for every finite data cell, experiments and observables in file
+//! order, samples in time order; sigma_i = 1 where sigma is estimated (the estimator scales those
+//! groups by its own noise estimate). The estimator never sees which model it fits: it gets this
+//! as a [`crate::estimate::ResidualModel`].
+
+use crate::model::Model;
+use crate::ode::{self, IntegrationError, Method, OdeProblem, SensitivitySeeds, SolverOptions, Stats};
+use crate::problem::{Experiment, Problem, Sigma, Target};
+use crate::stiffness::{self, StiffnessAnalysis, StiffnessError};
+
+/// One experiment's observables at its sample times, with their sensitivities when asked.
+#[derive(Debug, Clone)]
+pub struct Prediction {
+    /// `values[o][k]`: observable o at sample k.
+    pub values: Vec<Vec<f64>>,
+    /// `sensitivities[o][j][k]`: d(observable o at sample k) / d(direction j).
+    pub sensitivities: Vec<Vec<Vec<f64>>>,
+    pub stats: Stats,
+}
+
+/// Runs experiment `exp` at model parameters `p` and initial state `x0`, and evaluates its
+/// observables (and, with `seeds`, their sensitivities h_x S + h_p dp) at the sample times.
+pub fn predict(
+    exp: &Experiment,
+    p: &[f64],
+    x0: &[f64],
+    method: Method,
+    options: &SolverOptions,
+    seeds: Option<&SensitivitySeeds>,
+) -> Result<Prediction, IntegrationError> {
+    let model: &dyn Model = exp.model.as_ref();
+    let problem = OdeProblem { model, p, t0: exp.t0, x0, t_out: &exp.times, sensitivities: seeds };
+    let trajectory = ode::simulate(&problem, method, options)?;
+    let n_out = model.info().n_outputs();
+    let n_dir = seeds.map_or(0, |s| s.len());
+    let n_t = exp.times.len();
+    let mut values = vec![vec![0.0; n_t]; exp.observables.len()];
+    let mut sensitivities = vec![vec![vec![0.0; n_t]; n_dir]; exp.observables.len()];
+    let mut y = vec![0.0; n_out];
+    let mut dy = vec![0.0; n_out];
+    for (k, &t) in exp.times.iter().enumerate() {
+        let x = trajectory.state(k);
+        model.outputs(t, x, p, &mut y);
+        for (o, obs) in exp.observables.iter().enumerate() {
+            values[o][k] = y[obs.output_index];
+        }
+        for j in 0..n_dir {
+            let s = seeds.expect("directions come from seeds");
+            model.outputs_jvp(t, x, p, trajectory.sensitivity(k, j), &s.dp[j], &mut y, &mut dy);
+            for (o, obs) in exp.observables.iter().enumerate() {
+                sensitivities[o][j][k] = dy[obs.output_index];
+            }
+        }
+    }
+    Ok(Prediction { values, sensitivities, stats: trajectory.stats })
+}
+
+/// The integrator for an experiment: the problem's choice, or by stiffness analysis for "auto".
+pub fn choose_method(
+    problem: &Problem,
+    exp: &Experiment,
+    p: &[f64],
+    x0: &[f64],
+) -> Result<(Method, Option<StiffnessAnalysis>), StiffnessError> {
+    match problem.solver.integrator {
+        crate::problem::IntegratorChoice::Method(m) => Ok((m, None)),
+        crate::problem::IntegratorChoice::Auto => {
+            let analysis = analyse(problem, exp, p, x0)?;
+            Ok((analysis.integrator, Some(analysis)))
+        }
+    }
+}
+
+/// The stiffness analysis of an experiment at model parameters `p` and initial state `x0`.
+pub fn analyse(problem: &Problem, exp: &Experiment, p: &[f64], x0: &[f64]) -> Result<StiffnessAnalysis, StiffnessError> {
+    let t_end = exp.times.last().copied().unwrap_or(exp.t0).max(exp.t0);
+    stiffness::analyse(exp.model.as_ref(), p, exp.t0, x0, t_end, &solver_options(problem))
+}
+
+pub fn solver_options(problem: &Problem) -> SolverOptions {
+    SolverOptions { rtol: problem.solver.rtol, atol: problem.solver.atol, ..SolverOptions::default() }
+}
+
+/// Where the estimated parameters go: each is a model parameter or an initial state.
+#[derive(Debug, Clone)]
+pub struct Layout {
+    /// Model parameter values with every listed parameter at its `initial`.
+    pub base: Vec<f64>,
+    pub targets: Vec<Target>,
+    pub names: Vec<String>,
+}
+
+impl Layout {
+    pub fn new(problem: &Problem) -> Layout {
+        let estimated = problem.estimated();
+        Layout {
+            base: problem.parameter_values(),
+            targets: estimated.iter().map(|p| p.target.clone()).collect(),
+            names: estimated.iter().map(|p| p.name.clone()).collect(),
+        }
+    }
+
+    /// Model parameters and initial state of `exp` at estimated values `theta` (natural units).
+    /// An estimated `x0.<state>` applies to every experiment that does not fix it in its own x0.
+    pub fn apply(&self, exp: &Experiment, theta: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let mut p = self.base.clone();
+        let mut x0 = exp.x0.clone();
+        for (target, &v) in self.targets.iter().zip(theta) {
+            match *target {
+                Target::Parameter(i) => p[i] = v,
+                Target::InitialState(i) if !exp.x0_own[i] => x0[i] = v,
+                Target::InitialState(_) => {}
+            }
+        }
+        (p, x0)
+    }
+
+    /// One sensitivity direction per estimated parameter.
+    pub fn seeds(&self, exp: &Experiment) -> SensitivitySeeds {
+        let n = exp.x0.len();
+        let np = self.base.len();
+        let mut seeds = SensitivitySeeds::default();
+        for target in &self.targets {
+            let mut s0 = vec![0.0; n];
+            let mut dp = vec![0.0; np];
+            match *target {
+                Target::Parameter(i) => dp[i] = 1.0,
+                Target::InitialState(i) if !exp.x0_own[i] => s0[i] = 1.0,
+                Target::InitialState(_) => {}
+            }
+            seeds.s0.push(s0);
+            seeds.dp.push(dp);
+        }
+        seeds
+    }
+}
+
+/// The observed data as residual slots: which experiment, observable and sample each residual is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Slot {
+    pub experiment: usize,
+    pub observable: usize,
+    pub sample: usize,
+}
+
+/// Every finite data cell of the problem, in residual order.
+pub fn slots(problem: &Problem) -> Vec<Slot> {
+    let mut slots = Vec::new();
+    for (e, exp) in problem.experiments.iter().enumerate() {
+        for (o, obs) in exp.observables.iter().enumerate() {
+            for (k, v) in obs.values.iter().enumerate() {
+                if v.is_finite() {
+                    slots.push(Slot { experiment: e, observable: o, sample: k });
+                }
+            }
+        }
+    }
+    slots
+}
+
+/// The sigma dividing a residual (1 where sigma is estimated).
+pub fn fixed_sigma(sigma: &Sigma) -> f64 {
+    match sigma {
+        Sigma::Fixed(s) => *s,
+        Sigma::Estimate => 1.0,
+    }
+}
+
+/// How the residuals' Jacobian is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Differentiation {
+    /// Forward sensitivities integrated with the states (exact up to the integrator's tolerance).
+    Forward,
+    /// Central differences of whole simulations, relative step cbrt(rtol): the integration
+    /// error (about rtol) divided by the step balances the truncation error (step squared).
+    FiniteDifferences,
+}
+
+/// The weighted residuals of a problem as a function of its estimated parameters (natural
+/// units): what the estimator fits.
+pub struct ProblemResiduals<'a> {
+    problem: &'a Problem,
+    layout: Layout,
+    methods: Vec<Method>,
+    options: SolverOptions,
+    slots: Vec<Slot>,
+    differentiation: Differentiation,
+    work: std::sync::Mutex<Stats>,
+}
+
+impl<'a> ProblemResiduals<'a> {
+    /// `methods`: the integrator of each experiment.
+    pub fn new(problem: &'a Problem, methods: Vec<Method>, differentiation: Differentiation) -> Self {
+        ProblemResiduals {
+            problem,
+            layout: Layout::new(problem),
+            methods,
+            options: solver_options(problem),
+            slots: slots(problem),
+            differentiation,
+            work: std::sync::Mutex::new(Stats::default()),
+        }
+    }
+
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    pub fn slots(&self) -> &[Slot] {
+        &self.slots
+    }
+
+    /// The fixed sigma of each residual (1 where estimated).
+    pub fn sigmas(&self) -> Vec<f64> {
+        self.slots.iter().map(|s| fixed_sigma(&self.observable(s).sigma)).collect()
+    }
+
+    /// Integrator work of every evaluation so far.
+    pub fn work(&self) -> Stats {
+        *self.work.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn observable(&self, s: &Slot) -> &crate::problem::Observable {
+        &self.problem.experiments[s.experiment].observables[s.observable]
+    }
+
+    /// Every experiment's prediction at estimated values `theta`, with sensitivities if asked.
+    pub fn predictions(&self, theta: &[f64], sensitivities: bool) -> Result<Vec<Prediction>, String> {
+        let mut out = Vec::with_capacity(self.problem.experiments.len());
+        for (exp, &method) in self.problem.experiments.iter().zip(&self.methods) {
+            let (p, x0) = self.layout.apply(exp, theta);
+            let seeds = sensitivities.then(|| self.layout.seeds(exp));
+            let result = predict(exp, &p, &x0, method, &self.options, seeds.as_ref());
+            let mut work = self.work.lock().unwrap_or_else(|e| e.into_inner());
+            match result {
+                Ok(prediction) => {
+                    *work += prediction.stats;
+                    out.push(prediction);
+                }
+                Err(e) => {
+                    *work += e.stats;
+                    return Err(format!("experiment \"{}\": {e}", exp.name));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// r_i = (y_i - data_i) / sigma_i in slot order.
+    pub fn residuals(&self, predictions: &[Prediction]) -> Vec<f64> {
+        self.slots
+            .iter()
+            .map(|s| {
+                let obs = self.observable(s);
+                (predictions[s.experiment].values[s.observable][s.sample] - obs.values[s.sample]) / fixed_sigma(&obs.sigma)
+            })
+            .collect()
+    }
+}
+
+impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
+    fn n_params(&self) -> usize {
+        self.layout.targets.len()
+    }
+
+    fn n_residuals(&self) -> usize {
+        self.slots.len()
+    }
+
+    fn evaluate(&self, theta: &[f64], jacobian: bool) -> Result<crate::estimate::Evaluation, crate::estimate::EvaluationError> {
+        use nalgebra::{DMatrix, DVector};
+        let fail = |message: String| crate::estimate::EvaluationError { message };
+        let forward = jacobian && self.differentiation == Differentiation::Forward;
+        let predictions = self.predictions(theta, forward).map_err(fail)?;
+        let r = self.residuals(&predictions);
+        let n = self.slots.len();
+        let m = theta.len();
+        let j = match (jacobian, self.differentiation) {
+            (false, _) => None,
+            (true, Differentiation::Forward) => Some(DMatrix::from_fn(n, m, |i, k| {
+                let s = &self.slots[i];
+                predictions[s.experiment].sensitivities[s.observable][k][s.sample] / fixed_sigma(&self.observable(s).sigma)
+            })),
+            (true, Differentiation::FiniteDifferences) => {
+                let mut j = DMatrix::zeros(n, m);
+                let rel = self.options.rtol.cbrt();
+                for k in 0..m {
+                    let h = rel * theta[k].abs().max(f64::MIN_POSITIVE.sqrt());
+                    let shifted = |sign: f64| -> Result<Vec<f64>, crate::estimate::EvaluationError> {
+                        let mut t = theta.to_vec();
+                        t[k] += sign * h;
+                        Ok(self.residuals(&self.predictions(&t, false).map_err(fail)?))
+                    };
+                    let (plus, minus) = (shifted(1.0)?, shifted(-1.0)?);
+                    for i in 0..n {
+                        j[(i, k)] = (plus[i] - minus[i]) / (2.0 * h);
+                    }
+                }
+                Some(j)
+            }
+        };
+        Ok(crate::estimate::Evaluation { residuals: DVector::from_vec(r), jacobian: j })
+    }
+}

@@ -1,0 +1,89 @@
+//! The states with their forward sensitivities as one system, `y = [x; S_1; ..; S_m]`:
+//!
+//!     x'   = f(t, x, p)
+//!     S_j' = f_x(t, x, p) S_j + f_p(t, x, p) dp_j        (j = 1..m)
+//!
+//! (Hairer, Norsett & Wanner, "Solving ODEs I", section I.14, the variational equation with
+//! respect to parameters.) Each product comes exact from one `Model::rhs_jvp` call. Every model
+//! call goes through here, so the counters in [`Stats`] are exact by construction.
+
+use super::{SensitivitySeeds, Stats};
+use crate::model::Model;
+
+pub struct AugmentedSystem<'a> {
+    pub model: &'a dyn Model,
+    pub p: &'a [f64],
+    seeds: Option<&'a SensitivitySeeds>,
+    /// Number of states.
+    pub n: usize,
+    /// Number of sensitivity directions.
+    pub m: usize,
+    pub stats: Stats,
+    /// f written by `rhs_jvp` when only the product is wanted.
+    spare_f: Vec<f64>,
+}
+
+/// Whether every value is finite.
+pub fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+impl<'a> AugmentedSystem<'a> {
+    pub fn new(model: &'a dyn Model, p: &'a [f64], seeds: Option<&'a SensitivitySeeds>, n: usize) -> Self {
+        let m = seeds.map_or(0, |s| s.len());
+        AugmentedSystem { model, p, seeds, n, m, stats: Stats::default(), spare_f: vec![0.0; n] }
+    }
+
+    /// Length of the augmented vector.
+    pub fn len(&self) -> usize {
+        self.n * (1 + self.m)
+    }
+
+    /// The initial augmented vector `[x0; s0_1; ..; s0_m]` into `y`.
+    pub fn initial_value(&self, x0: &[f64], y: &mut [f64]) {
+        y[..self.n].copy_from_slice(x0);
+        if let Some(seeds) = self.seeds {
+            for (j, s0) in seeds.s0.iter().enumerate() {
+                y[self.n * (1 + j)..self.n * (2 + j)].copy_from_slice(s0);
+            }
+        }
+    }
+
+    /// `dy = F(t, y)` for the whole augmented system. With sensitivities, f comes from the first
+    /// `rhs_jvp` call (which writes it anyway), so it costs m products and no separate f.
+    /// Returns false when a value is not finite.
+    pub fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
+        let n = self.n;
+        let (x, s) = y.split_at(n);
+        let (dx, ds) = dy.split_at_mut(n);
+        match self.seeds {
+            Some(seeds) if self.m > 0 => {
+                for (j, (sj, dsj)) in s.chunks_exact(n).zip(ds.chunks_exact_mut(n)).enumerate() {
+                    let f = if j == 0 { &mut *dx } else { &mut self.spare_f[..] };
+                    self.model.rhs_jvp(t, x, self.p, sj, &seeds.dp[j], f, dsj);
+                    self.stats.jvp_evals += 1;
+                }
+            }
+            _ => {
+                self.model.rhs(t, x, self.p, dx);
+                self.stats.rhs_evals += 1;
+            }
+        }
+        all_finite(dy)
+    }
+
+    /// `f = f(t, x)`; returns false when a value is not finite.
+    pub fn rhs(&mut self, t: f64, x: &[f64], f: &mut [f64]) -> bool {
+        self.model.rhs(t, x, self.p, f);
+        self.stats.rhs_evals += 1;
+        all_finite(f)
+    }
+
+    /// `ds = f_x(t, x) v + f_p(t, x) dp_j`; returns false when a value is not finite.
+    pub fn sensitivity_rhs(&mut self, t: f64, x: &[f64], v: &[f64], j: usize, ds: &mut [f64]) -> bool {
+        let Some(seeds) = self.seeds else { return false };
+        self.model.rhs_jvp(t, x, self.p, v, &seeds.dp[j], &mut self.spare_f, ds);
+        self.stats.jvp_evals += 1;
+        all_finite(ds)
+    }
+}

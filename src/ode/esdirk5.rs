@@ -1,0 +1,731 @@
+//! ESDIRK5(4)7L[2]SA2 of Kennedy & Carpenter ("Diagonally implicit Runge-Kutta methods for
+//! ordinary differential equations. A review", NASA/TM-2016-219173, section 6.4, coefficients
+//! as in SUNDIALS ARKODE `ARKODE_ESDIRK547L2SA2_7_4_5`): 7 stages, an explicit first stage,
+//! diagonal gamma = 23/125, stage order 2, order 5 with an embedded order-4 estimate, L-stable
+//! and stiffly accurate (the last row of A is b, so the last stage is the new point).
+//!
+//! Implementation after Hairer & Wanner, "Solving ODEs II", 2nd ed., section IV.8 (SDIRK4) and
+//! the RADAU5 code:
+//! - each implicit stage `Z_i = base_i + h gamma f(t_i, Z_i)` is solved by simplified Newton
+//!   with `M = I - h gamma J`, J = f_x exact from the model at the step start (dense or banded
+//!   per `Model::sparsity`), one factorisation shared by all stages;
+//! - convergence monitoring (IV.8, eqs. (8.10)-(8.13)): the rate theta_k = ||dZ_k|| / ||dZ_k-1||,
+//!   stop when `eta ||dZ|| <= kappa` with eta = theta / (1 - theta) and kappa tied to rtol;
+//!   divergence or a predicted failure rejects the step, first with a fresh J, then with h / 2;
+//! - J is kept across steps while Newton contracts fast (theta <= 0.05), and the factorisation
+//!   too while the proposed h changes by less than 20 % upward (RADAU5's quot1, quot2);
+//! - stage predictors extrapolate the previous step's interpolant (RADAU5's choice);
+//! - the error estimate `h sum (b_i - d_i) K_i` is filtered by `M^-1` (Shampine's device, IV.8
+//!   eq. (8.19)), so that it does not blow up for stiff components;
+//! - forward sensitivities by the staggered corrector of CVODES (Feehery, Tolsma & Barton 1997;
+//!   Serban & Hindmarsh 2005): once a stage's Newton has converged, that stage's linear
+//!   sensitivity equation `W = base_S + h gamma (f_x(Z_i) W + f_p dp)` is iterated with the same
+//!   factorisation of M, with exact products from `Model::rhs_jvp`.
+//!
+//! Dense output: Hermite interpolation of the values and derivatives at the step ends and at the
+//! previous step's start (degree 5, error O(h^6) like the local error of the 5th-order step),
+//! cubic Hermite on the first step of a segment (error h^4/384 |x''''|; that step is short, from
+//! the starting-step guess). Only quantities that are accurate in the stiff regime enter: the
+//! step-end values (stiffly accurate) and f at them. Known limit: on a stiff component f(y)
+//! multiplies that component's own error by the stiffness, so between step ends the
+//! interpolated stiff component is less accurate than the step-end values (Van der Pol with
+//! mu = 1000 at rtol 1e-6: 1.3e-4 relative between step ends, 4e-6 at them). An order-4
+//! continuous extension built from the internal stages did no better (1e-4; the stage order
+//! is 2). The non-stiff components interpolate to the tolerance.
+
+use super::augmented_system::{all_finite, AugmentedSystem};
+use super::error_norm;
+use super::linear_solver::NewtonMatrix;
+use super::sample_output::{horner, SampleOutput};
+use super::step_size::{initial_step, too_small};
+use super::{FailureReason, SolverOptions};
+use crate::model::Sparsity;
+
+const STAGES: usize = 7;
+
+/// Butcher tableau with an embedded method.
+pub struct Tableau {
+    pub a: [[f64; STAGES]; STAGES],
+    pub b: [f64; STAGES],
+    /// Embedded (order 4) weights.
+    pub d: [f64; STAGES],
+    pub c: [f64; STAGES],
+    pub gamma: f64,
+}
+
+/// ESDIRK5(4)7L[2]SA2. The rational coefficients are Kennedy & Carpenter's; as in their report
+/// and in ARKODE, a_i1 follows from the row sums `sum_j a_ij = c_i` and b_1, d_1 from
+/// `sum b = sum d = 1`. The tests check every order condition with these numbers.
+pub fn tableau() -> Tableau {
+    let gamma = 23.0 / 125.0;
+    let c = [
+        0.0,
+        46.0 / 125.0,
+        7121331996143.0 / 11335814405378.0,
+        49.0 / 353.0,
+        3706679970760.0 / 5295570149437.0,
+        347.0 / 382.0,
+        1.0,
+    ];
+    let mut b = [
+        0.0,
+        -188593204321.0 / 4778616380481.0,
+        2809310203510.0 / 10304234040467.0,
+        1021729336898.0 / 2364210264653.0,
+        870612361811.0 / 2470410392208.0,
+        -1307970675534.0 / 8059683598661.0,
+        23.0 / 125.0,
+    ];
+    b[0] = 1.0 - b[1..].iter().sum::<f64>();
+    let mut d = [
+        0.0,
+        -582099335757.0 / 7214068459310.0,
+        615023338567.0 / 3362626566945.0,
+        3192122436311.0 / 6174152374399.0,
+        6156034052041.0 / 14430468657929.0,
+        -1011318518279.0 / 9693750372484.0,
+        1914490192573.0 / 13754262428401.0,
+    ];
+    d[0] = 1.0 - d[1..].iter().sum::<f64>();
+    let mut a = [[0.0; STAGES]; STAGES];
+    for (i, row) in a.iter_mut().enumerate().skip(1) {
+        row[i] = gamma;
+    }
+    a[2][1] = 791020047304.0 / 3561426431547.0;
+    a[3][1] = -158159076358.0 / 11257294102345.0;
+    a[3][2] = -85517644447.0 / 5003708988389.0;
+    a[4][1] = -1653327111580.0 / 4048416487981.0;
+    a[4][2] = 1514767744496.0 / 9099671765375.0;
+    a[4][3] = 14283835447591.0 / 12247432691556.0;
+    a[5][1] = -4540011970825.0 / 8418487046959.0;
+    a[5][2] = -1790937573418.0 / 7393406387169.0;
+    a[5][3] = 10819093665085.0 / 7266595846747.0;
+    a[5][4] = 4109463131231.0 / 7386972500302.0;
+    a[6] = b;
+    for i in 1..STAGES - 1 {
+        a[i][0] = c[i] - a[i][1..].iter().sum::<f64>();
+    }
+    Tableau { a, b, d, c, gamma }
+}
+
+/// Newton iterations per stage before the iteration is declared too slow (RADAU5: 7; a little
+/// more here since each iteration is one f and one back-solve of a single stage).
+const MAX_NEWTON: usize = 10;
+/// A contraction rate above this in an accepted step asks for a fresh J at the next step. Hairer
+/// and Wanner use 0.001 for cheap Jacobians and suggest 0.1 for costly ones; J here costs
+/// (band width) or n dual-number evaluations of f, between the two.
+const THETA_REFRESH: f64 = 0.05;
+/// RADAU5's quot1, quot2: a proposed step within [1, 1.2] times the current one keeps the
+/// current h, so the factorisation of M is reused.
+const KEEP_H_LOW: f64 = 1.0;
+const KEEP_H_HIGH: f64 = 1.2;
+const SAFETY: f64 = 0.9;
+const MIN_RATIO: f64 = 0.2;
+const MAX_RATIO: f64 = 5.0;
+/// See `dopri5`: shrink after a non-finite stage, and how many in a row end the integration.
+const NONFINITE_SHRINK: f64 = 0.25;
+const MAX_NONFINITE: usize = 20;
+
+/// How an attempted step ended before its error test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Attempt {
+    /// Every stage converged: `y_new` and the raw error `h sum (b - d) K` are set.
+    Done,
+    /// A Newton or sensitivity iteration diverged or was too slow.
+    Diverged,
+    /// f or a stage was not finite.
+    NonFinite,
+}
+
+/// The work arrays and the Newton state of one integration.
+pub struct Stepper {
+    tab: Tableau,
+    pub newton: NewtonMatrix,
+    n: usize,
+    m: usize,
+    len: usize,
+    rtol: f64,
+    atol: f64,
+    /// Newton's stopping tolerance in the scaled norm (RADAU5's `fnewt`).
+    kappa: f64,
+    /// Stage derivatives K_i, STAGES blocks of the augmented length; K_1 = F(t, y).
+    pub k: Vec<f64>,
+    base: Vec<f64>,
+    pub y_new: Vec<f64>,
+    pub err: Vec<f64>,
+    pub coeffs: Vec<f64>,
+    prev_coeffs: Vec<f64>,
+    /// (t, h) of the previous accepted step of this segment, whose interpolant predicts stages.
+    prev: Option<(f64, f64)>,
+    /// The previous step's starting y and F(t, y).
+    y_prev: Vec<f64>,
+    f_prev: Vec<f64>,
+    predictor: Vec<f64>,
+    /// Scales atol + rtol |y0| of the Newton norm.
+    scale: Vec<f64>,
+    z: Vec<f64>,
+    f: Vec<f64>,
+    delta: Vec<f64>,
+    /// Rate estimate carried from stage to stage (Hairer's `faccon`).
+    eta_old: f64,
+    /// Largest contraction rate seen in the current step.
+    pub theta_max: f64,
+}
+
+/// RMS of `v_i / sc_i`.
+fn scaled_rms(v: &[f64], sc: &[f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    (v.iter().zip(sc).map(|(x, s)| (x / s) * (x / s)).sum::<f64>() / v.len() as f64).sqrt()
+}
+
+impl Stepper {
+    pub fn new(n: usize, m: usize, sparsity: Sparsity, options: &SolverOptions) -> Stepper {
+        let len = n * (1 + m);
+        let rtol = options.rtol;
+        Stepper {
+            tab: tableau(),
+            newton: NewtonMatrix::new(n, sparsity),
+            n,
+            m,
+            len,
+            rtol,
+            atol: options.atol,
+            // RADAU5: fnewt = max(10 uround / rtol, min(0.03, rtol^0.5)). Newton errors stay a
+            // small fraction of the local error; the floor keeps the test above roundoff.
+            kappa: (10.0 * f64::EPSILON / rtol).max(0.03f64.min(rtol.sqrt())),
+            k: vec![0.0; STAGES * len],
+            base: vec![0.0; len],
+            y_new: vec![0.0; len],
+            err: vec![0.0; len],
+            coeffs: vec![0.0; 6 * len],
+            prev_coeffs: vec![0.0; 6 * len],
+            prev: None,
+            y_prev: vec![0.0; len],
+            f_prev: vec![0.0; len],
+            predictor: vec![0.0; len],
+            scale: vec![0.0; len],
+            z: vec![0.0; n],
+            f: vec![0.0; n],
+            delta: vec![0.0; n],
+            eta_old: 1.0,
+            theta_max: 0.0,
+        }
+    }
+
+    /// Sets the Newton scales from the step's starting point.
+    pub fn set_scale(&mut self, y: &[f64]) {
+        for (s, yi) in self.scale.iter_mut().zip(y) {
+            *s = (self.atol + self.rtol * yi.abs()).max(f64::MIN_POSITIVE);
+        }
+    }
+
+    /// Forgets the previous step (at a segment start: no prediction across a breakpoint).
+    pub fn restart(&mut self) {
+        self.prev = None;
+        self.eta_old = 1.0;
+    }
+
+    /// J = f_x at (t, x), counted; false when not finite.
+    pub fn load_jacobian(&mut self, sys: &mut AugmentedSystem, t: f64, y: &[f64]) -> bool {
+        sys.stats.jac_evals += 1;
+        self.newton.load_jacobian(sys.model, t, &y[..self.n], sys.p)
+    }
+
+    /// One simplified-Newton (or sensitivity-corrector) solve of `u = base + hg g(u)` for one
+    /// block, where `eval(u, out)` writes g(u). `u` holds the predictor on entry.
+    /// Returns the final eta, or the failure.
+    #[allow(clippy::too_many_arguments)]
+    fn iterate(
+        newton: &NewtonMatrix,
+        kappa: f64,
+        eta_start: f64,
+        hg: f64,
+        base: &[f64],
+        scale: &[f64],
+        u: &mut [f64],
+        g: &mut [f64],
+        delta: &mut [f64],
+        theta_max: &mut f64,
+        iterations: &mut usize,
+        mut eval: impl FnMut(&[f64], &mut [f64]) -> bool,
+    ) -> Result<f64, Attempt> {
+        let mut eta = eta_start;
+        let mut dyn_old = 0.0;
+        for it in 0..MAX_NEWTON {
+            if !eval(u, g) {
+                return Err(Attempt::NonFinite);
+            }
+            for ((d, (&bi, &gi)), &ui) in delta.iter_mut().zip(base.iter().zip(g.iter())).zip(u.iter()) {
+                *d = bi + hg * gi - ui;
+            }
+            newton.solve(delta);
+            *iterations += 1;
+            let dyno = scaled_rms(delta, scale);
+            if !dyno.is_finite() {
+                return Err(Attempt::NonFinite);
+            }
+            if it > 0 {
+                let theta = dyno / dyn_old;
+                *theta_max = theta_max.max(theta);
+                // Divergence, or a rate too slow to reach kappa within the iterations left
+                // (HNW II, IV.8, eq. (8.13)).
+                if theta >= 0.99 || theta.powi((MAX_NEWTON - 1 - it) as i32) / (1.0 - theta) * dyno > kappa {
+                    return Err(Attempt::Diverged);
+                }
+                eta = theta / (1.0 - theta);
+            }
+            for (ui, di) in u.iter_mut().zip(delta.iter()) {
+                *ui += di;
+            }
+            if eta * dyno <= kappa {
+                return Ok(eta);
+            }
+            dyn_old = dyno.max(f64::EPSILON);
+        }
+        Err(Attempt::Diverged)
+    }
+
+    /// Attempts the step from (t, y) of size h (ending at `t_new`), K_1 = F(t, y) being in
+    /// `self.k[..len]` and M factored for this h. On `Done`, `y_new` holds the new point and
+    /// `err` the raw error estimate.
+    pub fn attempt(&mut self, sys: &mut AugmentedSystem, t: f64, t_new: f64, h: f64, y: &[f64]) -> Attempt {
+        let (n, len) = (self.n, self.len);
+        let hg = h * self.tab.gamma;
+        self.theta_max = 0.0;
+        for i in 1..STAGES {
+            let ti = if i == STAGES - 1 { t_new } else { t + self.tab.c[i] * h };
+            // base_i = y + h sum_{j<i} a_ij K_j, for the states and every direction.
+            self.base.copy_from_slice(y);
+            for j in 0..i {
+                let a = h * self.tab.a[i][j];
+                for (bv, kv) in self.base.iter_mut().zip(&self.k[j * len..(j + 1) * len]) {
+                    *bv += a * kv;
+                }
+            }
+            match self.prev {
+                Some((tp, hp)) => horner(&self.prev_coeffs, len, (ti - tp) / hp, &mut self.predictor),
+                None => self.predictor.copy_from_slice(y),
+            }
+            if !all_finite(&self.predictor) {
+                self.predictor.copy_from_slice(y);
+            }
+
+            // The states.
+            self.z.copy_from_slice(&self.predictor[..n]);
+            let eta_start = self.eta_old.max(f64::EPSILON).powf(0.8);
+            let mut iterations = 0;
+            let result = Self::iterate(
+                &self.newton,
+                self.kappa,
+                eta_start,
+                hg,
+                &self.base[..n],
+                &self.scale[..n],
+                &mut self.z,
+                &mut self.f,
+                &mut self.delta,
+                &mut self.theta_max,
+                &mut iterations,
+                |u, g| sys.rhs(ti, u, g),
+            );
+            sys.stats.newton_iterations += iterations;
+            let eta = match result {
+                Ok(eta) => eta,
+                Err(e) => return e,
+            };
+            self.eta_old = eta;
+            let ki = &mut self.k[i * len..(i + 1) * len];
+            // K_i from the stage equation, not from f(Z_i): a Newton error in a stiff component
+            // would be amplified by f (HNW II, IV.8, remark after (8.16)).
+            for ((kv, &zv), &bv) in ki[..n].iter_mut().zip(&self.z).zip(&self.base[..n]) {
+                *kv = (zv - bv) / hg;
+            }
+            if i == STAGES - 1 {
+                self.y_new[..n].copy_from_slice(&self.z);
+            }
+
+            // The sensitivities of this stage, with the same M (staggered corrector).
+            for j in 0..self.m {
+                let block = n * (1 + j)..n * (2 + j);
+                let mut iterations = 0;
+                let z = &self.z;
+                let result = Self::iterate(
+                    &self.newton,
+                    self.kappa,
+                    eta.max(f64::EPSILON),
+                    hg,
+                    &self.base[block.clone()],
+                    &self.scale[block.clone()],
+                    &mut self.predictor[block.clone()],
+                    &mut self.f,
+                    &mut self.delta,
+                    &mut self.theta_max,
+                    &mut iterations,
+                    |u, g| sys.sensitivity_rhs(ti, z, u, j, g),
+                );
+                if let Err(e) = result {
+                    return e;
+                }
+                let w = &self.predictor[block.clone()];
+                let ki = &mut self.k[i * len + block.start..i * len + block.end];
+                for ((kv, &wv), &bv) in ki.iter_mut().zip(w).zip(&self.base[block.clone()]) {
+                    *kv = (wv - bv) / hg;
+                }
+                if i == STAGES - 1 {
+                    self.y_new[block].copy_from_slice(w);
+                }
+            }
+        }
+        // Stiffly accurate: y_new = Z_7. Raw error estimate h sum (b_i - d_i) K_i.
+        self.err.iter_mut().for_each(|e| *e = 0.0);
+        for i in 0..STAGES {
+            let e = h * (self.tab.b[i] - self.tab.d[i]);
+            for (ev, kv) in self.err.iter_mut().zip(&self.k[i * len..(i + 1) * len]) {
+                *ev += e * kv;
+            }
+        }
+        Attempt::Done
+    }
+
+    /// The filtered error `M^-1 err` (block by block) in the augmented norm.
+    pub fn error_norm(&mut self, y: &[f64]) -> f64 {
+        if self.n == 0 {
+            return 0.0;
+        }
+        for block in self.err.chunks_exact_mut(self.n) {
+            self.newton.solve(block);
+        }
+        error_norm::augmented(&self.err, y, &self.y_new, self.n, self.rtol, self.atol)
+    }
+
+    /// Power-basis coefficients (in theta = (t - t0) / h, degree 5) of the step's interpolant
+    /// into `coeffs`, from y0, f0 = K_1, y_new and f_new = F(t0 + h, y_new), and, when the
+    /// previous step of the segment is comparable in length, its starting y and f as well.
+    pub fn dense_coefficients(&mut self, h: f64, y: &[f64], f_new: &[f64]) {
+        let len = self.len;
+        let (c, rest) = self.coeffs.split_at_mut(len);
+        c.copy_from_slice(y);
+        let (c1, higher) = rest.split_at_mut(len);
+        for (v, f0) in c1.iter_mut().zip(&self.k[..len]) {
+            *v = h * f0;
+        }
+        // Quintic Hermite through (-r, 0, 1) with r = h_prev / h, when r is moderate; the 4x4
+        // system for a2..a5 grows ill-conditioned (powers r^5) for a very unequal step.
+        let quintic = match self.prev {
+            Some((_, hp)) => {
+                let r = hp / h;
+                (0.2..=5.0).contains(&r).then(|| hermite_quintic_inverse(r))
+            }
+            None => None,
+        };
+        for i in 0..len {
+            let (y0, hf0) = (y[i], h * self.k[i]);
+            let (y1, hf1) = (self.y_new[i], h * f_new[i]);
+            let r1 = y1 - y0 - hf0;
+            let r2 = hf1 - hf0;
+            let a = match (&quintic, self.prev) {
+                (Some((g, r)), Some(_)) => {
+                    let r3 = self.y_prev[i] - y0 + r * hf0;
+                    let r4 = h * self.f_prev[i] - hf0;
+                    let rhs = [r1, r2, r3, r4];
+                    let mut a = [0.0; 4];
+                    for (k, row) in g.iter().enumerate() {
+                        a[k] = row.iter().zip(&rhs).map(|(gk, rk)| gk * rk).sum();
+                    }
+                    a
+                }
+                // Cubic Hermite: a2 = 3 dy - 2 h f0 - h f1, a3 = h f0 + h f1 - 2 dy.
+                _ => [3.0 * r1 - r2, r2 - 2.0 * r1, 0.0, 0.0],
+            };
+            for (k, ak) in a.iter().enumerate() {
+                higher[k * len + i] = *ak;
+            }
+        }
+    }
+
+    /// After an accepted step from (t, y) of size h: its interpolant predicts the next stages,
+    /// and its start (y, f) becomes the extra Hermite node of the next step.
+    pub fn remember_step(&mut self, t: f64, h: f64, y: &[f64]) {
+        std::mem::swap(&mut self.coeffs, &mut self.prev_coeffs);
+        self.y_prev.copy_from_slice(y);
+        self.f_prev.copy_from_slice(&self.k[..self.len]);
+        self.prev = Some((t, h));
+    }
+}
+
+/// The inverse of the matrix mapping (a2, a3, a4, a5) of `P(theta) = sum a_k theta^k` to
+/// (P(1), P'(1), P(-r), P'(-r)) once a0, a1 are fixed: rows `theta^k` and `k theta^(k-1)` at
+/// theta = 1 and -r. Gauss-Jordan with partial pivoting on a 4x4; returns (inverse, r).
+fn hermite_quintic_inverse(r: f64) -> ([[f64; 4]; 4], f64) {
+    let mut m = [[0.0; 8]; 4];
+    for k in 0..4 {
+        let p = (k + 2) as i32;
+        m[0][k] = 1.0;
+        m[1][k] = p as f64;
+        m[2][k] = (-r).powi(p);
+        m[3][k] = p as f64 * (-r).powi(p - 1);
+    }
+    for (i, row) in m.iter_mut().enumerate() {
+        row[4 + i] = 1.0;
+    }
+    for col in 0..4 {
+        let pivot = (col..4).max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs())).unwrap_or(col);
+        m.swap(col, pivot);
+        let d = m[col][col];
+        for v in m[col].iter_mut() {
+            *v /= d;
+        }
+        for row in 0..4 {
+            if row != col {
+                let f = m[row][col];
+                let pivot_row = m[col];
+                for (v, pv) in m[row].iter_mut().zip(pivot_row) {
+                    *v -= f * pv;
+                }
+            }
+        }
+    }
+    let mut g = [[0.0; 4]; 4];
+    for i in 0..4 {
+        g[i].copy_from_slice(&m[i][4..]);
+    }
+    (g, r)
+}
+
+/// Why the step size went down last: reported if it falls below the floor.
+#[derive(Clone, Copy)]
+enum Shrink {
+    ErrorTest,
+    Newton,
+    Singular,
+    NonFinite,
+}
+
+/// Integrates over the segments `bounds[0] -> bounds[1] -> ..` (restarting at each inner bound),
+/// advancing `y` and writing the samples. Errors carry the time reached.
+pub fn integrate(
+    sys: &mut AugmentedSystem,
+    options: &SolverOptions,
+    bounds: &[f64],
+    y: &mut [f64],
+    out: &mut SampleOutput,
+) -> Result<(), (f64, FailureReason)> {
+    let len = sys.len();
+    let mut st = Stepper::new(sys.n, sys.m, sys.model.sparsity(), options);
+    let gamma = st.tab.gamma;
+    let mut probe = vec![0.0; len];
+    let mut f_new = vec![0.0; len];
+    let mut scratch = vec![0.0; len];
+
+    for seg in bounds.windows(2) {
+        let (t_start, t_end) = (seg[0], seg[1]);
+        let mut t = t_start;
+        st.restart();
+        if !sys.derivative(t, y, &mut st.k[..len]) {
+            return Err((t, FailureReason::NonFinite));
+        }
+        let mut h = initial_step(sys, t, y, &st.k[..len], 5, t_end - t, options.rtol, options.atol, &mut probe, &mut f_new);
+        // A fresh J at every segment start: an input's kink may change f_x.
+        if !st.load_jacobian(sys, t, y) {
+            return Err((t, FailureReason::NonFinite));
+        }
+        let mut jac_fresh = true;
+        let mut factored_for: Option<f64> = None;
+        st.set_scale(y);
+        let mut rejected_last = false;
+        let mut nonfinite_run = 0;
+        let mut shrink = Shrink::ErrorTest;
+
+        while t < t_end {
+            if sys.stats.steps + sys.stats.rejected_steps >= options.max_steps {
+                return Err((t, FailureReason::TooManySteps(options.max_steps)));
+            }
+            if too_small(h, t) {
+                let reason = match shrink {
+                    Shrink::ErrorTest => FailureReason::StepSizeTooSmall { h },
+                    Shrink::Newton => FailureReason::NewtonFailure,
+                    Shrink::Singular => FailureReason::SingularMatrix,
+                    Shrink::NonFinite => FailureReason::NonFinite,
+                };
+                return Err((t, reason));
+            }
+            let last = t + 1.01 * h >= t_end;
+            if last {
+                h = t_end - t;
+            }
+            let t_new = if last { t_end } else { t + h };
+
+            if factored_for != Some(h) {
+                sys.stats.factorizations += 1;
+                if st.newton.factor(h * gamma).is_err() {
+                    // M = I - h gamma J is singular only where 1 / (h gamma) is an eigenvalue
+                    // of J; a smaller h moves away from it.
+                    factored_for = None;
+                    sys.stats.rejected_steps += 1;
+                    h *= 0.5;
+                    shrink = Shrink::Singular;
+                    rejected_last = true;
+                    continue;
+                }
+                factored_for = Some(h);
+            }
+
+            let outcome = st.attempt(sys, t, t_new, h, y);
+            let err_norm = match outcome {
+                Attempt::Done => st.error_norm(y),
+                Attempt::NonFinite => f64::NAN,
+                Attempt::Diverged => {
+                    sys.stats.rejected_steps += 1;
+                    rejected_last = true;
+                    if jac_fresh {
+                        h *= 0.5;
+                        shrink = Shrink::Newton;
+                    } else {
+                        // A stale J is the first suspect: refresh it and retry the same h.
+                        if !st.load_jacobian(sys, t, y) {
+                            return Err((t, FailureReason::NonFinite));
+                        }
+                        jac_fresh = true;
+                        factored_for = None;
+                    }
+                    continue;
+                }
+            };
+            // F(t_new, y_new) serves the dense output and is the next step's K_1; a non-finite
+            // one rejects this step.
+            let finite = err_norm.is_finite() && sys.derivative(t_new, &st.y_new, &mut f_new);
+            if !finite {
+                sys.stats.rejected_steps += 1;
+                nonfinite_run += 1;
+                if nonfinite_run > MAX_NONFINITE {
+                    return Err((t, FailureReason::NonFinite));
+                }
+                h *= NONFINITE_SHRINK;
+                shrink = Shrink::NonFinite;
+                rejected_last = true;
+                continue;
+            }
+            nonfinite_run = 0;
+            // Elementary controller with the embedded order 4 (HNW II, IV.8, eq. (8.21)).
+            let fac = SAFETY * err_norm.powf(-1.0 / 5.0);
+            if err_norm <= 1.0 {
+                sys.stats.steps += 1;
+                st.dense_coefficients(h, y, &f_new);
+                out.record_step(t, t_new, h, &st.coeffs, &st.y_new, &mut scratch);
+                st.remember_step(t, h, y);
+                y.copy_from_slice(&st.y_new);
+                st.k[..len].copy_from_slice(&f_new);
+                st.set_scale(y);
+                t = t_new;
+                if last {
+                    break;
+                }
+                let ratio = fac.clamp(MIN_RATIO, if rejected_last { 1.0 } else { MAX_RATIO });
+                rejected_last = false;
+                shrink = Shrink::ErrorTest;
+                if st.theta_max > THETA_REFRESH {
+                    if !st.load_jacobian(sys, t, y) {
+                        return Err((t, FailureReason::NonFinite));
+                    }
+                    jac_fresh = true;
+                    factored_for = None;
+                    h *= ratio;
+                } else {
+                    jac_fresh = false;
+                    if !(KEEP_H_LOW..=KEEP_H_HIGH).contains(&ratio) {
+                        h *= ratio;
+                    }
+                }
+            } else {
+                sys.stats.rejected_steps += 1;
+                h *= fac.max(MIN_RATIO);
+                shrink = Shrink::ErrorTest;
+                rejected_last = true;
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ode::rooted_trees::check_order_conditions;
+
+    fn a_rows(tab: &Tableau) -> Vec<Vec<f64>> {
+        tab.a.iter().map(|r| r.to_vec()).collect()
+    }
+
+    /// Order conditions by rooted trees (HNW I, II.2): all 17 trees of order <= 5 for b, all 8
+    /// of order <= 4 for d. The rationals satisfy them exactly (checked once in rational
+    /// arithmetic); in f64 the residuals are roundoff of sums of terms up to ~10 in size, so
+    /// 1e-13.
+    #[test]
+    fn weights_satisfy_the_order_conditions() {
+        let tab = tableau();
+        let a = a_rows(&tab);
+        assert!(check_order_conditions(&a, &tab.b, 5) < 1e-13);
+        assert!(check_order_conditions(&a, &tab.d, 4) < 1e-13);
+        // The embedded method is of order exactly 4, so the estimate does not vanish.
+        assert!(check_order_conditions(&a, &tab.d, 5) > 1e-4);
+    }
+
+    #[test]
+    fn structure_is_esdirk_stiffly_accurate_with_stage_order_two() {
+        let tab = tableau();
+        for i in 0..STAGES {
+            assert!((tab.a[i].iter().sum::<f64>() - tab.c[i]).abs() < 1e-15, "row sum {i}");
+            for j in i + 1..STAGES {
+                assert_eq!(tab.a[i][j], 0.0);
+            }
+            if i > 0 {
+                assert_eq!(tab.a[i][i], tab.gamma);
+            }
+            // Stage order 2: sum_j a_ij c_j = c_i^2 / 2.
+            let ac: f64 = (0..STAGES).map(|j| tab.a[i][j] * tab.c[j]).sum();
+            assert!((ac - tab.c[i] * tab.c[i] / 2.0).abs() < 1e-14, "stage order, row {i}");
+        }
+        assert_eq!(tab.a[0], [0.0; STAGES]);
+        assert_eq!(tab.a[STAGES - 1], tab.b);
+        assert_eq!(tab.c[STAGES - 1], 1.0);
+    }
+
+    /// R(z) = 1 + z b^T (I - z A)^-1 1, by forward substitution (A is lower triangular).
+    fn stability_function(tab: &Tableau, z: nalgebra::Complex<f64>) -> nalgebra::Complex<f64> {
+        use nalgebra::Complex;
+        let one = Complex::new(1.0, 0.0);
+        let mut g = [Complex::new(0.0, 0.0); STAGES];
+        for i in 0..STAGES {
+            let mut s = one;
+            for j in 0..i {
+                s += z * tab.a[i][j] * g[j];
+            }
+            g[i] = s / (one - z * tab.a[i][i]);
+        }
+        one + z * (0..STAGES).map(|i| g[i] * tab.b[i]).sum::<Complex<f64>>()
+    }
+
+    /// L-stability: |R(z)| <= 1 on the imaginary axis and in the left half-plane (A-stability,
+    /// sampled), and R(z) -> 0 as z -> -inf. For a stiffly accurate method R(z) = O(1/z) at
+    /// infinity, so |R(-1e8)| should be about 1e-8 times a constant of order one.
+    #[test]
+    fn method_is_l_stable() {
+        use nalgebra::Complex;
+        let tab = tableau();
+        for k in 0..=400 {
+            let y = 10f64.powf(-3.0 + 9.0 * k as f64 / 400.0);
+            let r = stability_function(&tab, Complex::new(0.0, y)).norm();
+            // 1e-12: roundoff of a product of terms of size one.
+            assert!(r <= 1.0 + 1e-12, "|R(i {y})| = {r}");
+            for x in [-1e-2, -1.0, -10.0, -1e3] {
+                assert!(stability_function(&tab, Complex::new(x, y)).norm() <= 1.0 + 1e-12);
+            }
+        }
+        for x in [-1e6, -1e8] {
+            let r = stability_function(&tab, Complex::new(x, 0.0)).norm();
+            assert!(r < 1e3 / x.abs(), "|R({x})| = {r}");
+        }
+    }
+}

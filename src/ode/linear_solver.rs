@@ -1,0 +1,380 @@
+//! The Newton matrix `M = I - h gamma J` of the implicit stages and its LU factorisation:
+//! dense LU with partial pivoting for `Sparsity::Dense`, band LU with partial pivoting for
+//! `Sparsity::Banded`, so that a tridiagonal model of 1000 states costs linear time per solve.
+//!
+//! The band storage follows LAPACK's `dgbtrf` (Golub & Van Loan, "Matrix Computations", 4th ed.,
+//! section 4.3.5): row interchanges can push U's upper bandwidth from `ku` to `kl + ku`, so every
+//! row keeps `kl` extra superdiagonals for the fill. L is kept as the multipliers of each column,
+//! not in permuted form; the solve applies the interchanges in the order they were made.
+//! Nothing here allocates after construction.
+
+use crate::model::{Model, Sparsity};
+
+/// A zero or non-finite pivot met while factoring.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Singular;
+
+/// Factors the row-major `n x n` matrix `a` in place (L unit lower, U upper) with partial
+/// pivoting; `pivots[k]` is the row swapped with row k at step k.
+pub fn dense_lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), Singular> {
+    for k in 0..n {
+        let mut p = k;
+        let mut largest = a[k * n + k].abs();
+        for i in k + 1..n {
+            let v = a[i * n + k].abs();
+            if v > largest {
+                largest = v;
+                p = i;
+            }
+        }
+        // `!(x > 0)` also catches NaN, which `x == 0` would let through.
+        if !(largest > 0.0) || !largest.is_finite() {
+            return Err(Singular);
+        }
+        pivots[k] = p;
+        if p != k {
+            for j in 0..n {
+                a.swap(k * n + j, p * n + j);
+            }
+        }
+        let pivot = a[k * n + k];
+        for i in k + 1..n {
+            let l = a[i * n + k] / pivot;
+            a[i * n + k] = l;
+            if l != 0.0 {
+                for j in k + 1..n {
+                    a[i * n + j] -= l * a[k * n + j];
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Solves `A x = b` in place from the factors of [`dense_lu_factor`].
+pub fn dense_lu_solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
+    for k in 0..n {
+        b.swap(k, pivots[k]);
+    }
+    for i in 0..n {
+        let mut s = b[i];
+        for j in 0..i {
+            s -= lu[i * n + j] * b[j];
+        }
+        b[i] = s;
+    }
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for j in i + 1..n {
+            s -= lu[i * n + j] * b[j];
+        }
+        b[i] = s / lu[i * n + i];
+    }
+}
+
+/// Row-major band storage with room for the fill of partial pivoting: row i holds columns
+/// `i - kl ..= i + ku + kl` at offsets `0 ..= 2 kl + ku`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BandShape {
+    pub n: usize,
+    pub kl: usize,
+    pub ku: usize,
+}
+
+impl BandShape {
+    pub fn width(&self) -> usize {
+        2 * self.kl + self.ku + 1
+    }
+
+    pub fn storage_len(&self) -> usize {
+        self.n * self.width()
+    }
+
+    /// Index of entry (i, j); `j` must lie in `i - kl ..= i + ku + kl`.
+    #[inline]
+    pub fn index(&self, i: usize, j: usize) -> usize {
+        i * self.width() + (j + self.kl - i)
+    }
+
+    /// Whether (i, j) lies inside the original band (before fill).
+    pub fn in_band(&self, i: usize, j: usize) -> bool {
+        i < self.n && j < self.n && j + self.kl >= i && j <= i + self.ku
+    }
+}
+
+/// Band LU with partial pivoting in place (LAPACK `dgbtf2`'s algorithm on row-major storage).
+pub fn band_lu_factor(ab: &mut [f64], shape: BandShape, pivots: &mut [usize]) -> Result<(), Singular> {
+    let BandShape { n, kl, ku } = shape;
+    for k in 0..n {
+        let last_row = (k + kl).min(n - 1);
+        let last_col = (k + ku + kl).min(n - 1);
+        let mut p = k;
+        let mut largest = ab[shape.index(k, k)].abs();
+        for i in k + 1..=last_row {
+            let v = ab[shape.index(i, k)].abs();
+            if v > largest {
+                largest = v;
+                p = i;
+            }
+        }
+        if !(largest > 0.0) || !largest.is_finite() {
+            return Err(Singular);
+        }
+        pivots[k] = p;
+        if p != k {
+            // Row p (p <= k + kl) has storage for columns up to p + ku + kl >= last_col, and down
+            // to p - kl <= k, so the swap stays inside both rows' storage.
+            for j in k..=last_col {
+                ab.swap(shape.index(k, j), shape.index(p, j));
+            }
+        }
+        let pivot = ab[shape.index(k, k)];
+        for i in k + 1..=last_row {
+            let ik = shape.index(i, k);
+            let l = ab[ik] / pivot;
+            ab[ik] = l;
+            if l != 0.0 {
+                for j in k + 1..=last_col {
+                    let kj = ab[shape.index(k, j)];
+                    ab[shape.index(i, j)] -= l * kj;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Solves `A x = b` in place from the factors of [`band_lu_factor`].
+pub fn band_lu_solve(ab: &[f64], shape: BandShape, pivots: &[usize], b: &mut [f64]) {
+    let BandShape { n, kl, ku } = shape;
+    for k in 0..n {
+        b.swap(k, pivots[k]);
+        let bk = b[k];
+        if bk != 0.0 {
+            for i in k + 1..=(k + kl).min(n - 1) {
+                b[i] -= ab[shape.index(i, k)] * bk;
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let mut s = b[k];
+        for j in k + 1..=(k + ku + kl).min(n - 1) {
+            s -= ab[shape.index(k, j)] * b[j];
+        }
+        b[k] = s / ab[shape.index(k, k)];
+    }
+}
+
+/// The state Jacobian J of a model, stored densely or in its band, and the LU factors of
+/// `M = I - h gamma J`. J and the factors are kept apart so that a new step size needs only a
+/// new factorisation, not a new Jacobian (Hairer & Wanner, "Solving ODEs II", section IV.8).
+pub struct NewtonMatrix {
+    n: usize,
+    layout: Layout,
+    jacobian: Vec<f64>,
+    lu: Vec<f64>,
+    pivots: Vec<usize>,
+}
+
+enum Layout {
+    Dense,
+    /// J in a band of `kl + ku + 1` per row (no fill), the factors in `lu_shape`.
+    Band { kl: usize, ku: usize, lu_shape: BandShape },
+}
+
+impl NewtonMatrix {
+    /// Storage for a model of `n` states with the given Jacobian structure. A band as wide as
+    /// the matrix is stored densely (the band LU would only add bookkeeping).
+    pub fn new(n: usize, sparsity: Sparsity) -> NewtonMatrix {
+        let layout = match sparsity {
+            Sparsity::Banded { lower, upper } if lower.saturating_add(upper).saturating_add(1) < n => {
+                Layout::Band { kl: lower, ku: upper, lu_shape: BandShape { n, kl: lower, ku: upper } }
+            }
+            _ => Layout::Dense,
+        };
+        let (jac_len, lu_len) = match &layout {
+            Layout::Dense => (n * n, n * n),
+            Layout::Band { kl, ku, lu_shape } => (n * (kl + ku + 1), lu_shape.storage_len()),
+        };
+        NewtonMatrix { n, layout, jacobian: vec![0.0; jac_len], lu: vec![0.0; lu_len], pivots: vec![0; n] }
+    }
+
+    pub fn is_banded(&self) -> bool {
+        matches!(self.layout, Layout::Band { .. })
+    }
+
+    /// Evaluates J = f_x(t, x, p) from the model. Entries the model reports outside its declared
+    /// structure or outside the matrix are ignored (a model defined at run time could report
+    /// them; they must not corrupt memory or panic). Returns false if an entry is not finite.
+    pub fn load_jacobian(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64]) -> bool {
+        self.jacobian.iter_mut().for_each(|v| *v = 0.0);
+        let n = self.n;
+        let mut finite = true;
+        match self.layout {
+            Layout::Dense => {
+                let jac = &mut self.jacobian;
+                model.jacobian_x(t, x, p, &mut |i, j, v| {
+                    if i < n && j < n {
+                        jac[i * n + j] = v;
+                        finite &= v.is_finite();
+                    }
+                });
+            }
+            Layout::Band { kl, ku, .. } => {
+                let jac = &mut self.jacobian;
+                let width = kl + ku + 1;
+                model.jacobian_x(t, x, p, &mut |i, j, v| {
+                    if i < n && j < n && j + kl >= i && j <= i + ku {
+                        jac[i * width + (j + kl - i)] = v;
+                        finite &= v.is_finite();
+                    }
+                });
+            }
+        }
+        finite
+    }
+
+    /// Forms and factors `M = I - hgamma J`.
+    pub fn factor(&mut self, hgamma: f64) -> Result<(), Singular> {
+        let n = self.n;
+        match self.layout {
+            Layout::Dense => {
+                for (m, &j) in self.lu.iter_mut().zip(&self.jacobian) {
+                    *m = -hgamma * j;
+                }
+                for i in 0..n {
+                    self.lu[i * n + i] += 1.0;
+                }
+                dense_lu_factor(&mut self.lu, n, &mut self.pivots)
+            }
+            Layout::Band { kl, ku, lu_shape } => {
+                self.lu.iter_mut().for_each(|v| *v = 0.0);
+                let width = kl + ku + 1;
+                for i in 0..n {
+                    for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                        let diag = if i == j { 1.0 } else { 0.0 };
+                        self.lu[lu_shape.index(i, j)] = diag - hgamma * self.jacobian[i * width + (j + kl - i)];
+                    }
+                }
+                band_lu_factor(&mut self.lu, lu_shape, &mut self.pivots)
+            }
+        }
+    }
+
+    /// Solves `M x = b` in place with the last factorisation.
+    pub fn solve(&self, b: &mut [f64]) {
+        match self.layout {
+            Layout::Dense => dense_lu_solve(&self.lu, self.n, &self.pivots, b),
+            Layout::Band { lu_shape, .. } => band_lu_solve(&self.lu, lu_shape, &self.pivots, b),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic pseudo-random sequence (a linear congruential generator) in [-1, 1].
+    fn sequence(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    fn mat_vec(a: &[f64], n: usize, x: &[f64]) -> Vec<f64> {
+        (0..n).map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum()).collect()
+    }
+
+    #[test]
+    fn dense_lu_solves_a_system_that_needs_pivoting() {
+        // a[0][0] = 0 forces a row interchange at the first step.
+        let n = 3;
+        let a = vec![0.0, 2.0, 1.0, 1.0, 1.0, 1.0, 4.0, -1.0, 3.0];
+        let x_true = [1.0, -2.0, 0.5];
+        let mut b = mat_vec(&a, n, &x_true);
+        let mut lu = a.clone();
+        let mut piv = vec![0; n];
+        dense_lu_factor(&mut lu, n, &mut piv).unwrap();
+        dense_lu_solve(&lu, n, &piv, &mut b);
+        for (x, t) in b.iter().zip(&x_true) {
+            // A 3x3 system with condition number about 10: a few ulps.
+            assert!((x - t).abs() < 1e-14, "{x} vs {t}");
+        }
+    }
+
+    #[test]
+    fn dense_lu_reports_a_singular_matrix() {
+        let mut a = vec![1.0, 2.0, 2.0, 4.0];
+        let mut piv = vec![0; 2];
+        assert_eq!(dense_lu_factor(&mut a, 2, &mut piv), Err(Singular));
+        let mut nan = vec![f64::NAN, 1.0, 1.0, 1.0];
+        assert_eq!(dense_lu_factor(&mut nan, 2, &mut piv), Err(Singular));
+    }
+
+    /// Band LU against the exact solution and against a dense LU, for band shapes where
+    /// pivoting happens (a weak diagonal forces row interchanges and fill) and for asymmetric
+    /// bands. Random matrices with a weak diagonal can be badly conditioned, so for those the
+    /// test is backward stability: the residual `|A x - b|` at roundoff relative to
+    /// `|A| |x| + |b|`, which partial pivoting guarantees whatever the conditioning. With a
+    /// dominant diagonal (condition number below 10) the solution itself must match.
+    #[test]
+    fn band_lu_matches_dense_lu() {
+        let mut next = sequence(7);
+        for &(n, kl, ku) in &[(1, 0, 0), (5, 1, 1), (12, 2, 1), (12, 1, 3), (20, 3, 2), (9, 0, 2), (9, 2, 0)] {
+            for dominant in [false, true] {
+                let shape = BandShape { n, kl, ku };
+                let mut dense = vec![0.0; n * n];
+                let mut ab = vec![0.0; shape.storage_len()];
+                for i in 0..n {
+                    for j in i.saturating_sub(kl)..=(i + ku).min(n - 1) {
+                        let v = match (i == j, dominant) {
+                            (true, true) => 2.0 * (kl + ku + 1) as f64 * (1.5 + next()),
+                            (true, false) => 0.1 * next(),
+                            _ => next(),
+                        };
+                        dense[i * n + j] = v;
+                        ab[shape.index(i, j)] = v;
+                    }
+                }
+                let x_true: Vec<f64> = (0..n).map(|_| next()).collect();
+                let b = mat_vec(&dense, n, &x_true);
+                let mut piv = vec![0; n];
+                let mut x_band = b.clone();
+                band_lu_factor(&mut ab, shape, &mut piv).unwrap();
+                band_lu_solve(&ab, shape, &piv, &mut x_band);
+                let mut lu = dense.clone();
+                let mut x_dense = b.clone();
+                dense_lu_factor(&mut lu, n, &mut piv).unwrap();
+                dense_lu_solve(&lu, n, &piv, &mut x_dense);
+                for x in [&x_band, &x_dense] {
+                    let r = mat_vec(&dense, n, x);
+                    for i in 0..n {
+                        let size: f64 = (0..n).map(|j| (dense[i * n + j] * x[j]).abs()).sum::<f64>() + b[i].abs();
+                        // Growth of partial pivoting on these small bands is modest: 1e-13.
+                        assert!((r[i] - b[i]).abs() <= 1e-13 * size, "n={n} kl={kl} ku={ku} residual");
+                    }
+                }
+                if dominant {
+                    for i in 0..n {
+                        assert!((x_band[i] - x_true[i]).abs() < 1e-13, "n={n} kl={kl} ku={ku}");
+                        assert!((x_band[i] - x_dense[i]).abs() < 1e-13);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn band_lu_reports_a_singular_matrix() {
+        let shape = BandShape { n: 3, kl: 1, ku: 1 };
+        let mut ab = vec![0.0; shape.storage_len()];
+        // Rows 0 and 1 equal on the first two columns, row 2 zero: singular.
+        for (i, j, v) in [(0, 0, 1.0), (0, 1, 1.0), (1, 0, 1.0), (1, 1, 1.0)] {
+            ab[shape.index(i, j)] = v;
+        }
+        let mut piv = vec![0; 3];
+        assert_eq!(band_lu_factor(&mut ab, shape, &mut piv), Err(Singular));
+    }
+}

@@ -1,0 +1,85 @@
+//! Output at the sample times from each accepted step's interpolant, so that the step size is
+//! chosen by the error control alone and never shortened to hit a sample (Hairer, Norsett &
+//! Wanner, "Solving ODEs I", section II.6, dense output).
+
+use super::{DenseOutput, DensePiece};
+
+/// Fills the states and sensitivities at the sample times as the integration advances.
+pub struct SampleOutput<'a> {
+    t_out: &'a [f64],
+    /// Index of the first sample not yet written.
+    next: usize,
+    n: usize,
+    m: usize,
+    pub states: Vec<f64>,
+    pub sensitivities: Vec<f64>,
+    pub dense: Option<DenseOutput>,
+}
+
+impl<'a> SampleOutput<'a> {
+    pub fn new(t_out: &'a [f64], n: usize, m: usize, keep_dense: bool) -> Self {
+        SampleOutput {
+            t_out,
+            next: 0,
+            n,
+            m,
+            states: vec![0.0; t_out.len() * n],
+            sensitivities: vec![0.0; t_out.len() * n * m],
+            dense: keep_dense.then(DenseOutput::default),
+        }
+    }
+
+    pub fn is_complete(&self) -> bool {
+        self.next >= self.t_out.len()
+    }
+
+    fn write(&mut self, k: usize, y: &[f64]) {
+        let (n, m) = (self.n, self.m);
+        self.states[k * n..(k + 1) * n].copy_from_slice(&y[..n]);
+        self.sensitivities[k * n * m..(k + 1) * n * m].copy_from_slice(&y[n..n * (1 + m)]);
+    }
+
+    /// Samples at exactly t: they get y itself (the initial value at t0).
+    pub fn record_point(&mut self, t: f64, y: &[f64]) {
+        while self.next < self.t_out.len() && self.t_out[self.next] <= t {
+            self.write(self.next, y);
+            self.next += 1;
+        }
+    }
+
+    /// An accepted step from `t` to `t_end` (= t + h, or the exact segment end it was clipped
+    /// to) with the power-basis interpolant `y(t + theta h) = sum_k coeffs[k] theta^k`
+    /// (`coeffs` holds the coefficient vectors one after another, each of the augmented length).
+    /// A sample exactly at `t_end` gets `y_new` itself rather than the polynomial's roundoff.
+    /// `scratch` has the augmented length.
+    pub fn record_step(&mut self, t: f64, t_end: f64, h: f64, coeffs: &[f64], y_new: &[f64], scratch: &mut [f64]) {
+        let len = y_new.len();
+        while self.next < self.t_out.len() && self.t_out[self.next] <= t_end {
+            let ts = self.t_out[self.next];
+            if ts == t_end {
+                self.write(self.next, y_new);
+            } else {
+                let theta = ((ts - t) / h).clamp(0.0, 1.0);
+                horner(coeffs, len, theta, scratch);
+                self.write(self.next, scratch);
+            }
+            self.next += 1;
+        }
+        if let Some(dense) = self.dense.as_mut() {
+            // Kept only on request (adjoints, plots): the one allocation per step of the loop.
+            let n = self.n;
+            let pieces = coeffs.chunks_exact(len).map(|c| c[..n].to_vec()).collect();
+            dense.pieces.push(DensePiece { t0: t, h, coeffs: pieces });
+        }
+    }
+}
+
+/// `out = sum_k coeffs[k] theta^k`, coefficient vectors of length `len` one after another.
+pub fn horner(coeffs: &[f64], len: usize, theta: f64, out: &mut [f64]) {
+    out.iter_mut().for_each(|o| *o = 0.0);
+    for c in coeffs.chunks_exact(len).rev() {
+        for (o, &ci) in out.iter_mut().zip(c) {
+            *o = *o * theta + ci;
+        }
+    }
+}

@@ -1,0 +1,239 @@
+//! From a finished fit to the plain [`FitSummary`] the writers read.
+
+use crate::fit::FitRun;
+use crate::model::Quantity;
+use crate::problem::{self, Problem, Sigma, Target};
+
+use super::{
+    ConstraintRow, Counters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
+    ObservableFit, ParameterRow, Scale, StiffnessRow,
+};
+
+/// The summary of `run`, a fit of `problem`; `command` reproduces it.
+pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
+    let info = &problem.info;
+    let est = &run.estimate;
+    let estimated = problem.estimated();
+    let unit_of = |target: &Target| -> String {
+        let q: &Quantity = match *target {
+            Target::Parameter(i) => &info.parameters[i],
+            Target::InitialState(i) => &info.states[i],
+        };
+        q.unit.clone()
+    };
+    let rows: Vec<ParameterRow> = estimated
+        .iter()
+        .zip(&est.uncertainty.parameters)
+        .map(|(p, u)| ParameterRow {
+            name: p.name.clone(),
+            unit: unit_of(&p.target),
+            initial: p.initial,
+            estimate: u.estimate,
+            std_error: u.std_error,
+            ci95: (u.ci95[0], u.ci95[1]),
+            lower: p.lower.unwrap_or(f64::NEG_INFINITY),
+            upper: p.upper.unwrap_or(f64::INFINITY),
+            scale: match p.scale {
+                problem::Scale::Lin => Scale::Lin,
+                problem::Scale::Log => Scale::Log,
+            },
+            at_bound: u.at_bound,
+        })
+        .collect();
+
+    // Noise levels estimated by maximum likelihood: a Wald interval from their standard error.
+    let noise: Vec<ParameterRow> = est
+        .noise
+        .iter()
+        .filter(|n| n.name.starts_with("sigma."))
+        .map(|n| ParameterRow {
+            name: n.name.clone(),
+            unit: output_unit(problem, n.name.trim_start_matches("sigma.")),
+            initial: f64::NAN,
+            estimate: n.scale,
+            std_error: n.std_error,
+            ci95: ((n.scale - 1.96 * n.std_error).max(0.0), n.scale + 1.96 * n.std_error),
+            lower: 0.0,
+            upper: f64::INFINITY,
+            scale: Scale::Lin,
+            at_bound: false,
+        })
+        .collect();
+    let sigma_of = |output: &str, sigma: &Sigma| match sigma {
+        Sigma::Fixed(s) => *s,
+        Sigma::Estimate => {
+            noise.iter().find(|n| n.name == format!("sigma.{output}")).map_or(f64::NAN, |n| n.estimate)
+        }
+    };
+
+    let values = problem.parameter_values();
+    let fixed: Vec<FixedParameter> = info
+        .parameters
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !estimated.iter().any(|p| p.target == Target::Parameter(*i)))
+        .map(|(i, q)| FixedParameter { name: q.name.clone(), value: values[i], unit: q.unit.clone() })
+        .collect();
+
+    let experiments: Vec<ExperimentFit> = problem
+        .experiments
+        .iter()
+        .zip(&run.predictions)
+        .map(|(exp, prediction)| ExperimentFit {
+            name: exp.name.clone(),
+            data_file: exp.data_file.as_ref().map(|f| f.display().to_string()).unwrap_or_default(),
+            samples: exp.times.len(),
+            skipped: exp.observables.iter().map(|o| o.skipped).sum(),
+            t0: exp.t0,
+            observables: exp
+                .observables
+                .iter()
+                .zip(&prediction.values)
+                .map(|(obs, model)| {
+                    let sigma = sigma_of(&obs.output, &obs.sigma);
+                    let residuals = obs.values.iter().zip(model).map(|(d, m)| (m - d) / sigma).collect();
+                    ObservableFit {
+                        output: obs.output.clone(),
+                        column: obs.column.clone(),
+                        unit: output_unit(problem, &obs.output),
+                        sigma,
+                        sigma_estimated: matches!(obs.sigma, Sigma::Estimate),
+                        times: exp.times.clone(),
+                        data: obs.values.clone(),
+                        model: model.clone(),
+                        residuals,
+                        rmse: super::rmse(&obs.values, model),
+                        fit_percent: super::fit_percent(&obs.values, model),
+                    }
+                })
+                .collect(),
+        })
+        .collect();
+
+    // RMSE per output over every experiment observing it.
+    let mut rmse: Vec<(String, f64)> = Vec::new();
+    for exp in &experiments {
+        for o in &exp.observables {
+            if rmse.iter().any(|(n, _)| *n == o.output) {
+                continue;
+            }
+            let (data, model): (Vec<f64>, Vec<f64>) = experiments
+                .iter()
+                .flat_map(|e| e.observables.iter().filter(|p| p.output == o.output))
+                .flat_map(|p| p.data.iter().copied().zip(p.model.iter().copied()))
+                .unzip();
+            rmse.push((o.output.clone(), super::rmse(&data, &model)));
+        }
+    }
+
+    let stiffness = problem
+        .experiments
+        .iter()
+        .zip(&run.analyses)
+        .zip(&run.methods)
+        .map(|((exp, a), method)| StiffnessRow {
+            experiment: exp.name.clone(),
+            eigenvalues_t0: a.eigenvalues_t0.clone(),
+            ratio: a.ratio,
+            stiff: a.stiff,
+            integrator: method.name().to_string(),
+            reason: if *method == a.integrator {
+                a.reason.clone()
+            } else {
+                format!("{}; the problem file asks for {} instead", a.reason, method.name())
+            },
+        })
+        .collect();
+
+    let mut methods: Vec<&str> = run.methods.iter().map(|m| m.name()).collect();
+    methods.dedup();
+    let g = &est.goodness;
+    FitSummary {
+        problem: problem.name.clone(),
+        title: problem.title.clone(),
+        model: problem.model_kind.clone(),
+        ident_version: env!("CARGO_PKG_VERSION").to_string(),
+        command: command.to_string(),
+        time_unit: "s".to_string(),
+        states: info.states.iter().map(|q| q.name.clone()).collect(),
+        options: info.option_values.iter().map(|(k, v)| (k.clone(), v.to_string())).collect(),
+        estimated: rows,
+        fixed,
+        noise,
+        correlation: (0..est.uncertainty.correlation.nrows())
+            .map(|i| est.uncertainty.correlation.row(i).iter().copied().collect())
+            .collect(),
+        condition_number: est.uncertainty.condition_number,
+        warnings: est.uncertainty.warnings.clone(),
+        covariance_note: est.uncertainty.covariance_kind.clone(),
+        constraints: est
+            .constraints
+            .iter()
+            .map(|c| ConstraintRow { expr: c.label.clone(), value: constraint_lhs(problem, c, &est.best.p), active: c.active })
+            .collect(),
+        experiments,
+        stiffness,
+        multistart: MultistartRow {
+            starts: est.multistart.starts,
+            converged: est.multistart.converged,
+            best_hits: est.multistart.best_hits,
+            final_values: est.multistart.final_values.iter().map(|v| v.unwrap_or(f64::NAN)).collect(),
+            failures: est
+                .starts
+                .iter()
+                .filter_map(|s| s.outcome.as_ref().err().map(|e| (s.index, e.clone())))
+                .collect(),
+            tolerance: est.multistart.best_tolerance,
+        },
+        goodness: Goodness {
+            loss: problem.fit.loss.name().to_string(),
+            objective: g.objective,
+            minus2_log_likelihood: g.minus_two_log_likelihood,
+            n_data: g.n,
+            n_params: g.k,
+            aic: g.aic,
+            aicc: g.aicc.unwrap_or(f64::INFINITY),
+            bic: g.bic,
+            rmse,
+        },
+        integrator: IntegratorRow {
+            method: methods.join(", "),
+            rtol: problem.solver.rtol,
+            atol: problem.solver.atol,
+            rhs_evals: run.work.rhs_evals,
+            jac_evals: run.work.jac_evals,
+            steps: run.work.steps,
+            rejected_steps: run.work.rejected_steps,
+            factorizations: run.work.factorizations,
+        },
+        counters: Counters {
+            lm_iterations: est.counters.iterations as usize,
+            residual_evals: est.counters.residual_evaluations as usize,
+            jacobian_evals: est.counters.jacobian_evaluations as usize,
+            wall_s: run.wall_s,
+        },
+        gradient: run.gradient.name().to_string(),
+    }
+}
+
+/// The constraint's left-hand side sum c_i p_i in natural units, as written in the problem.
+fn constraint_lhs(problem: &Problem, c: &crate::estimate::ConstraintValue, estimate: &[f64]) -> f64 {
+    let Some(constraint) = problem.constraints.iter().find(|k| k.expr == c.label) else { return c.value };
+    let estimated = problem.estimated();
+    constraint
+        .terms
+        .iter()
+        .map(|(name, coeff)| {
+            let value = match estimated.iter().position(|p| &p.name == name) {
+                Some(k) => estimate[k],
+                None => problem.parameters.iter().find(|p| &p.name == name).map_or(0.0, |p| p.initial),
+            };
+            coeff * value
+        })
+        .sum()
+}
+
+fn output_unit(problem: &Problem, output: &str) -> String {
+    let info = &problem.info;
+    info.states.iter().chain(&info.outputs).find(|q| q.name == output).map(|q| q.unit.clone()).unwrap_or_default()
+}
