@@ -214,12 +214,47 @@ impl<E: Equations> BuiltIn<E> {
     }
 }
 
-fn seed(values: &[f64], directions: &[f64]) -> Vec<Dual64> {
-    values.iter().zip(directions).map(|(&v, &d)| Dual64::new(v, d)).collect()
+thread_local! {
+    /// Dual-number work space of `BuiltIn`, reused across calls: the Jacobian-vector products
+    /// run in the integrators' inner loops, where an allocation per call would cost more than
+    /// a small model's right-hand side.
+    static SCRATCH: std::cell::RefCell<[Vec<Dual64>; 3]> = const { std::cell::RefCell::new([Vec::new(), Vec::new(), Vec::new()]) };
 }
 
-fn constant(values: &[f64]) -> Vec<Dual64> {
-    values.iter().map(|&v| Dual64::from_re(v)).collect()
+/// Runs `f` with x and p seeded as dual numbers (direction `vx`, `vp`; zero when None) and an
+/// output buffer of `n_out` duals.
+fn with_duals<R>(
+    x: &[f64],
+    vx: Option<&[f64]>,
+    p: &[f64],
+    vp: Option<&[f64]>,
+    n_out: usize,
+    f: impl FnOnce(&mut [Dual64], &mut [Dual64], &mut [Dual64]) -> R,
+) -> R {
+    fn fill(buf: &mut Vec<Dual64>, values: &[f64], directions: Option<&[f64]>) {
+        buf.clear();
+        match directions {
+            Some(d) => buf.extend(values.iter().zip(d).map(|(&v, &e)| Dual64::new(v, e))),
+            None => buf.extend(values.iter().map(|&v| Dual64::from_re(v))),
+        }
+    }
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut bufs) => {
+            let [xd, pd, out] = &mut *bufs;
+            fill(xd, x, vx);
+            fill(pd, p, vp);
+            out.clear();
+            out.resize(n_out, Dual64::from_re(0.0));
+            f(xd, pd, out)
+        }
+        // Re-entered (a model evaluating another model's derivatives): use fresh buffers.
+        Err(_) => {
+            let (mut xd, mut pd) = (Vec::new(), Vec::new());
+            fill(&mut xd, x, vx);
+            fill(&mut pd, p, vp);
+            f(&mut xd, &mut pd, &mut vec![Dual64::from_re(0.0); n_out])
+        }
+    })
 }
 
 impl<E: Equations> Model for BuiltIn<E> {
@@ -232,20 +267,17 @@ impl<E: Equations> Model for BuiltIn<E> {
     }
 
     fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
-        let xd = seed(x, vx);
-        let pd = seed(p, vp);
-        let mut out = vec![Dual64::from_re(0.0); x.len()];
-        self.0.rhs(t, &xd, &pd, &mut out);
-        for (i, o) in out.iter().enumerate() {
-            f[i] = o.re;
-            df[i] = o.eps;
-        }
+        with_duals(x, Some(vx), p, Some(vp), x.len(), |xd, pd, out| {
+            self.0.rhs(t, xd, pd, out);
+            for (i, o) in out.iter().enumerate() {
+                f[i] = o.re;
+                df[i] = o.eps;
+            }
+        })
     }
 
     fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
         let n = x.len();
-        let pd = constant(p);
-        let mut out = vec![Dual64::from_re(0.0); n];
         // Columns that share no row can be seeded together (Curtis-Powell-Reid): for a band of
         // width lower + upper + 1, columns j and j + width never touch the same row, so a banded
         // Jacobian costs `width` evaluations whatever n is.
@@ -253,33 +285,33 @@ impl<E: Equations> Model for BuiltIn<E> {
             Sparsity::Dense => (n, n, n),
             Sparsity::Banded { lower, upper } => ((lower + upper + 1).min(n), lower, upper),
         };
-        for c in 0..colours {
-            let xd: Vec<Dual64> = x
-                .iter()
-                .enumerate()
-                .map(|(j, &v)| if j % colours == c { Dual64::new(v, 1.0) } else { Dual64::from_re(v) })
-                .collect();
-            self.0.rhs(t, &xd, &pd, &mut out);
-            for (j, _) in x.iter().enumerate().filter(|(j, _)| j % colours == c) {
-                let rows = j.saturating_sub(upper)..(j + lower + 1).min(n);
-                for i in rows {
-                    set(i, j, out[i].eps);
+        with_duals(x, None, p, None, n, |xd, pd, out| {
+            for c in 0..colours {
+                for (j, d) in xd.iter_mut().enumerate() {
+                    d.eps = if j % colours == c { 1.0 } else { 0.0 };
+                }
+                self.0.rhs(t, xd, pd, out);
+                for j in (c..n).step_by(colours) {
+                    for i in j.saturating_sub(upper)..(j + lower + 1).min(n) {
+                        set(i, j, out[i].eps);
+                    }
                 }
             }
-        }
+        })
     }
 
     fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
-        let xd = constant(x);
-        let mut out = vec![Dual64::from_re(0.0); x.len()];
-        for k in 0..p.len() {
-            let pd: Vec<Dual64> =
-                p.iter().enumerate().map(|(j, &v)| Dual64::new(v, if j == k { 1.0 } else { 0.0 })).collect();
-            self.0.rhs(t, &xd, &pd, &mut out);
-            for (i, o) in out.iter().enumerate() {
-                set(i, k, o.eps);
+        with_duals(x, None, p, None, x.len(), |xd, pd, out| {
+            for k in 0..pd.len() {
+                for (j, d) in pd.iter_mut().enumerate() {
+                    d.eps = if j == k { 1.0 } else { 0.0 };
+                }
+                self.0.rhs(t, xd, pd, out);
+                for (i, o) in out.iter().enumerate() {
+                    set(i, k, o.eps);
+                }
             }
-        }
+        })
     }
 
     fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]) {
@@ -292,14 +324,13 @@ impl<E: Equations> Model for BuiltIn<E> {
         let n = x.len();
         y[..n].copy_from_slice(x);
         dy[..n].copy_from_slice(vx);
-        let xd = seed(x, vx);
-        let pd = seed(p, vp);
-        let mut out = vec![Dual64::from_re(0.0); y.len() - n];
-        self.0.outputs(t, &xd, &pd, &mut out);
-        for (i, o) in out.iter().enumerate() {
-            y[n + i] = o.re;
-            dy[n + i] = o.eps;
-        }
+        with_duals(x, Some(vx), p, Some(vp), y.len() - n, |xd, pd, out| {
+            self.0.outputs(t, xd, pd, out);
+            for (i, o) in out.iter().enumerate() {
+                y[n + i] = o.re;
+                dy[n + i] = o.eps;
+            }
+        })
     }
 
     fn sparsity(&self) -> Sparsity {

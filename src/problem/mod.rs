@@ -450,7 +450,7 @@ impl Loader<'_> {
         let fit = self.fit(raw.fit)?;
         let report_out = match raw.report.and_then(|r| r.out) {
             Some(out) if out.is_empty() => return Err(self.invalid("report.out", "must not be empty")),
-            Some(out) => Some(self.dir.join(out)),
+            Some(out) => Some(tidy(&self.dir.join(out))),
             None => None,
         };
         let mut problem = Problem {
@@ -683,7 +683,7 @@ impl Loader<'_> {
                     o.values = column.values;
                     o.skipped = column.skipped;
                 }
-                (table.times, Some(file))
+                (table.times, Some(shown))
             }
         };
         for o in observables.iter_mut().filter(|o| o.values.is_empty()) {

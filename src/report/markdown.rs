@@ -289,7 +289,7 @@ fn multistart(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Result {
     let best = ms.final_values.iter().copied().filter(|v| v.is_finite()).reduce(f64::min).unwrap_or(f64::NAN);
     writeln!(
         out,
-        "{} local runs, {} converged, {} failed; {} reached the best objective {} (within a relative {}).\n",
+        "{} local runs, {} converged, {} failed; {} reached the best objective {} (within {} of it).\n",
         ms.starts,
         ms.converged,
         ms.failures.len(),
