@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 
 use crate::fit::{self, Overrides};
 use crate::problem::{Expectation, Problem};
-use crate::report::stiffness::sig;
+
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -88,4 +88,8 @@ fn shipped() -> Result<Vec<PathBuf>> {
         .collect();
     paths.sort();
     Ok(paths)
+}
+
+fn sig(v: f64) -> String {
+    crate::report::numbers::sig(v, 6)
 }

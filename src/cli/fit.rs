@@ -7,7 +7,7 @@ use anyhow::{Context, Result};
 
 use crate::fit::{self, Overrides};
 use crate::problem::{GradientKind, Problem};
-use crate::report::{self, stiffness::sig};
+use crate::report;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -93,4 +93,8 @@ fn command(args: &Args) -> String {
         c.push_str(&format!(" --gradient {g}"));
     }
     c
+}
+
+fn sig(v: f64) -> String {
+    crate::report::numbers::sig(v, 6)
 }

@@ -1,6 +1,6 @@
-//! Goodness-of-fit measures of SPEC.md "Statistical conventions": RMSE in data units, MATLAB's
-//! normalised fit and the information criteria. Samples whose data or model value is not finite
-//! (skipped cells) are left out of every measure.
+//! Goodness-of-fit measures of SPEC.md "Statistical conventions": RMSE in data units and MATLAB's
+//! normalised fit (the information criteria come with the estimate). Samples whose data or model
+//! value is not finite (skipped cells) are left out of every measure.
 
 /// Root mean square of model - data over the samples where both are finite; NaN when none is.
 pub fn rmse(data: &[f64], model: &[f64]) -> f64 {
@@ -33,25 +33,6 @@ fn used<'a>(data: &'a [f64], model: &'a [f64]) -> impl Iterator<Item = (f64, f64
     data.iter().zip(model).map(|(&y, &m)| (y, m)).filter(|(y, m)| y.is_finite() && m.is_finite())
 }
 
-/// Akaike, corrected Akaike and Bayesian information criteria.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct InformationCriteria {
-    pub aic: f64,
-    pub aicc: f64,
-    pub bic: f64,
-}
-
-/// AIC = -2 ln L + 2k, AICc = AIC + 2k(k+1)/(n-k-1), BIC = -2 ln L + k ln n, with k the estimated
-/// parameters (noise levels included) and n the data points used. AICc is infinite when
-/// n <= k + 1: the correction then says the data cannot support the model.
-pub fn information_criteria(minus2_log_likelihood: f64, k: usize, n: usize) -> InformationCriteria {
-    let (kf, nf) = (k as f64, n as f64);
-    let aic = minus2_log_likelihood + 2.0 * kf;
-    let aicc = if n > k + 1 { aic + 2.0 * kf * (kf + 1.0) / (nf - kf - 1.0) } else { f64::INFINITY };
-    let bic = minus2_log_likelihood + kf * nf.ln();
-    InformationCriteria { aic, aicc, bic }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -82,14 +63,5 @@ mod tests {
         let worse = 100.0 * (1.0 - 2.0 / 2f64.sqrt());
         assert!((fit_percent(&[1.0, 2.0, 3.0], &[1.0, 2.0, 5.0]) - worse).abs() < TOL);
         assert!(fit_percent(&[3.0, 3.0], &[3.0, 3.1]).is_nan());
-    }
-
-    #[test]
-    fn information_criteria_by_hand() {
-        let ic = information_criteria(10.0, 2, 10);
-        assert!((ic.aic - 14.0).abs() < TOL);
-        assert!((ic.aicc - (14.0 + 12.0 / 7.0)).abs() < TOL);
-        assert!((ic.bic - (10.0 + 2.0 * 10f64.ln())).abs() < TOL);
-        assert!(information_criteria(1.0, 3, 4).aicc.is_infinite());
     }
 }

@@ -12,7 +12,7 @@
 mod fit_json;
 pub mod goodness;
 mod markdown;
-mod numbers;
+pub mod numbers;
 mod plots;
 mod residuals_csv;
 pub mod summary;
@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-pub use goodness::{fit_percent, information_criteria, rmse, InformationCriteria};
+pub use goodness::{fit_percent, rmse};
 
 /// Errors in writing a report.
 #[derive(Debug, thiserror::Error)]
@@ -424,7 +424,9 @@ pub(crate) mod tests {
         };
         let n_data = 19;
         let m2ll = -40.5;
-        let ic = information_criteria(m2ll, 4, n_data);
+        // AIC = -2 ln L + 2k, AICc = AIC + 2k(k+1)/(n-k-1), BIC = -2 ln L + k ln n with k = 4.
+        let (aic, bic) = (m2ll + 8.0, m2ll + 4.0 * (n_data as f64).ln());
+        let aicc = aic + 40.0 / (n_data as f64 - 5.0);
         FitSummary {
             problem: "rc_two".into(),
             title: "RC circuit: R and C from a step and a ramp".into(),
@@ -480,9 +482,9 @@ pub(crate) mod tests {
                 minus2_log_likelihood: m2ll,
                 n_data,
                 n_params: 4,
-                aic: ic.aic,
-                aicc: ic.aicc,
-                bic: ic.bic,
+                aic,
+                aicc,
+                bic,
                 rmse: vec![("v".into(), 0.0151), ("i".into(), 0.0195)],
             },
             integrator: IntegratorRow {

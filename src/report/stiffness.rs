@@ -4,6 +4,10 @@ use serde_json::{json, Value};
 
 use crate::stiffness::{EigenMethod, StiffnessAnalysis};
 
+fn sig(v: f64) -> String {
+    super::numbers::sig(v, 6)
+}
+
 /// A finite number, or null: JSON has no NaN or infinity.
 pub fn number(v: f64) -> Value {
     if v.is_finite() { json!(v) } else { Value::Null }
@@ -34,28 +38,11 @@ pub fn experiment_json(name: &str, a: &StiffnessAnalysis) -> Value {
 }
 
 pub fn complex(re: f64, im: f64) -> String {
-    let r = crate::report::stiffness::sig(re);
+    let r = sig(re);
     if im == 0.0 {
         r
     } else {
         format!("{r} {} {}i", if im < 0.0 { "-" } else { "+" }, sig(im.abs()))
-    }
-}
-
-/// Six significant digits, scientific outside [1e-3, 1e6).
-pub fn sig(v: f64) -> String {
-    if !v.is_finite() {
-        return if v.is_nan() { "n/a".into() } else if v > 0.0 { "inf".into() } else { "-inf".into() };
-    }
-    if v == 0.0 {
-        return "0".into();
-    }
-    if (1e-3..1e6).contains(&v.abs()) {
-        let digits = (5 - v.abs().log10().floor() as i32).max(0) as usize;
-        let s = format!("{v:.digits$}");
-        if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
-    } else {
-        format!("{v:.5e}")
     }
 }
 
@@ -114,7 +101,7 @@ mod tests {
     fn significant_digits() {
         assert_eq!(sig(3.872983346), "3.87298");
         assert_eq!(sig(-99996.0), "-99996");
-        assert_eq!(sig(1e-5), "1.00000e-5");
+        assert_eq!(sig(1e-5), "1e-5");
         assert_eq!(sig(0.25), "0.25");
         assert_eq!(complex(-0.25, -25.559), "-0.25 - 25.559i");
     }
