@@ -205,6 +205,18 @@ pub fn eigenvalues(j: DMatrix<f64>) -> Option<Vec<(f64, f64)>> {
     }
     let schur = nalgebra::linalg::Schur::try_new(j, f64::EPSILON, 10_000)?;
     let mut ev: Vec<(f64, f64)> = schur.complex_eigenvalues().iter().map(|c| (c.re, c.im)).collect();
+    // Parts below the decomposition's rounding (a few eps times the largest eigenvalue) are
+    // zero: a structural zero eigenvalue (a free rotation, a tank volume) shows as 1e-27 otherwise.
+    let scale = ev.iter().map(|&(re, im)| re.hypot(im)).fold(0.0, f64::max);
+    let noise = 64.0 * f64::EPSILON * scale;
+    for (re, im) in ev.iter_mut() {
+        if re.abs() < noise {
+            *re = 0.0;
+        }
+        if im.abs() < noise {
+            *im = 0.0;
+        }
+    }
     ev.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     Some(ev)
 }
