@@ -1,0 +1,19 @@
+//! `ident check` on every shipped problem: the regression test of recovered parameters.
+
+use std::process::Command;
+
+#[test]
+fn every_shipped_problem_recovers_its_expected_parameters() {
+    let out = Command::new(env!("CARGO_BIN_EXE_ident"))
+        .arg("check")
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("ident runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "ident check failed:\n{stdout}\n{stderr}");
+    // Two estimated parameters in each of the six shipped problems, each with an [expect] entry.
+    let last = stdout.lines().last().unwrap_or_default();
+    assert_eq!(last, "12 passed, 0 failed", "{stdout}");
+    assert_eq!(stdout.lines().filter(|l| l.ends_with(" ok")).count(), 12, "{stdout}");
+}
