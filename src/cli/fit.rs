@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
 use crate::fit::{self, Overrides};
 use crate::problem::{GradientKind, Problem};
@@ -52,7 +52,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
             bar.set_position(done as u64);
         }
     };
-    let run = fit::fit(&problem, overrides, &progress).with_context(|| super::shown(&args.problem))?;
+    let run = fit::fit(&problem, overrides, &progress).map_err(|e| match e {
+        // Problem errors name the file already.
+        fit::FitError::Problem(e) => anyhow::Error::new(e),
+        other => anyhow::Error::new(other).context(super::shown(&args.problem)),
+    })?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }

@@ -35,6 +35,7 @@ enum Command {
 }
 
 pub fn main() -> ExitCode {
+    restore_default_sigpipe();
     std::panic::set_hook(Box::new(|info| {
         // A panic is a bug in ident, never the user's fault: say so in one line, no backtrace.
         let what = info.payload().downcast_ref::<&str>().map(|s| s.to_string())
@@ -60,10 +61,23 @@ pub fn main() -> ExitCode {
     match result {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {}", one_line(&format!("{e:#}")));
+            eprintln!("error: {}", one_line(&cause_chain(&e)));
             ExitCode::from(1)
         }
     }
+}
+
+/// The error and its causes joined by ": ", leaving out a cause that the message before it
+/// already quotes (an error type that prints its source would otherwise say it twice).
+fn cause_chain(e: &anyhow::Error) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if !parts.last().is_some_and(|p| p.contains(&text)) {
+            parts.push(text);
+        }
+    }
+    parts.join(": ")
 }
 
 /// Joins a message onto one line: the contract promises a one-line cause.
@@ -83,4 +97,16 @@ fn shown(path: &std::path::Path) -> String {
 
 fn default_out_dir(problem: &crate::problem::Problem) -> PathBuf {
     problem.report_out.clone().unwrap_or_else(|| PathBuf::from("reports").join(&problem.name))
+}
+
+/// Rust ignores SIGPIPE, so writing to a closed pipe (`ident models | head -1`) would fail every
+/// later print. A command-line tool should just stop, as cat and grep do: restore the default
+/// action, under which the system ends the process quietly.
+fn restore_default_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: called first thing in main, before any other thread exists; SIG_DFL is a valid
+    // disposition for SIGPIPE.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
 }

@@ -1,0 +1,142 @@
+//! Running the `ident` binary from tests: scratch folders, captured runs, and the checks of the
+//! command-line contract of SPEC.md (exit 0 success, 1 failure with one line on stderr, 2 wrong
+//! usage, never a panic).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// The repository root: the shipped problems and datasets are found from here, and `ident
+/// check` without arguments looks for `problems/` in the current directory.
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A fresh folder under the system's temp dir, removed when dropped.
+pub struct Scratch(pub PathBuf);
+
+impl Scratch {
+    pub fn new(tag: &str) -> Scratch {
+        static COUNT: AtomicUsize = AtomicUsize::new(0);
+        let n = COUNT.fetch_add(1, Ordering::SeqCst);
+        let dir = std::env::temp_dir().join(format!("ident-cli-{tag}-{}-{n}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).expect("temp dir");
+        Scratch(dir)
+    }
+
+    pub fn write(&self, name: &str, text: &str) -> PathBuf {
+        let path = self.0.join(name);
+        std::fs::create_dir_all(path.parent().expect("parent")).expect("folder");
+        std::fs::write(&path, text).expect("write");
+        path
+    }
+
+    pub fn path(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+
+    pub fn read(&self, name: &str) -> String {
+        let path = self.0.join(name);
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// One finished run of the binary.
+pub struct Run {
+    pub args: Vec<String>,
+    /// None when the process was killed by a signal.
+    pub code: Option<i32>,
+    pub stdout: String,
+    pub stderr: String,
+}
+
+impl std::fmt::Display for Run {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ident {} -> exit {:?}\nstdout:\n{}\nstderr:\n{}", self.args.join(" "), self.code, self.stdout, self.stderr)
+    }
+}
+
+/// Runs `ident args...` in folder `cwd`, with no terminal attached (so no progress bar).
+pub fn ident(cwd: &Path, args: &[&str]) -> Run {
+    let output = Command::new(env!("CARGO_BIN_EXE_ident"))
+        .args(args)
+        .current_dir(cwd)
+        .env_remove("RUST_BACKTRACE")
+        .env_remove("RUST_LIB_BACKTRACE")
+        .output()
+        .expect("the ident binary runs");
+    let run = Run {
+        args: args.iter().map(|s| s.to_string()).collect(),
+        code: output.status.code(),
+        stdout: String::from_utf8_lossy(&output.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&output.stderr).into_owned(),
+    };
+    assert_no_panic(&run);
+    run
+}
+
+/// A panic reaches the user as Rust's "panicked at" (or, through the binary's panic hook, as an
+/// "internal error") with exit status 101: never acceptable, whatever the input.
+pub fn assert_no_panic(run: &Run) {
+    for text in [&run.stdout, &run.stderr] {
+        assert!(!text.contains("panicked"), "a panic:\n{run}");
+        assert!(!text.contains("internal error"), "a panic caught by the hook:\n{run}");
+        assert!(!text.contains("RUST_BACKTRACE"), "a backtrace hint:\n{run}");
+    }
+    assert_ne!(run.code, Some(101), "exit status of a panic:\n{run}");
+}
+
+pub fn assert_success(run: &Run) {
+    assert_eq!(run.code, Some(0), "expected success:\n{run}");
+}
+
+/// Exit 1 with exactly one line on stderr, which names every one of `says` (the file at fault,
+/// the key, the row). Returns that line.
+pub fn assert_failure<'a>(run: &'a Run, says: &[&str]) -> &'a str {
+    assert_eq!(run.code, Some(1), "expected exit status 1:\n{run}");
+    let line = run.stderr.strip_suffix('\n').unwrap_or(&run.stderr);
+    assert!(!line.is_empty(), "nothing on stderr:\n{run}");
+    assert!(!line.contains('\n') && !line.contains('\r'), "more than one line on stderr:\n{run}");
+    for s in says {
+        assert!(line.contains(s), "stderr does not name {s:?}:\n{run}");
+    }
+    line
+}
+
+/// Exit 2 (wrong usage) with a message on stderr.
+pub fn assert_usage_error(run: &Run) {
+    assert_eq!(run.code, Some(2), "expected exit status 2 (wrong usage):\n{run}");
+    assert!(!run.stderr.trim().is_empty(), "no message for a usage error:\n{run}");
+}
+
+/// A CSV written by `ident`: the header and the rows as numbers.
+pub struct Table {
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Table {
+    pub fn parse(text: &str) -> Table {
+        let mut lines = text.lines();
+        let header = lines.next().expect("a header row").split(',').map(str::to_string).collect::<Vec<_>>();
+        let rows = lines
+            .map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap_or_else(|_| panic!("{c:?} in {l:?}"))).collect::<Vec<_>>())
+            .collect::<Vec<_>>();
+        for r in &rows {
+            assert_eq!(r.len(), header.len(), "row length");
+        }
+        Table { header, rows }
+    }
+
+    pub fn column(&self, name: &str) -> Vec<f64> {
+        let j = self.header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {:?}", self.header));
+        self.rows.iter().map(|r| r[j]).collect()
+    }
+}
