@@ -509,9 +509,9 @@ fn paths_are_resolved_against_the_problem_file() {
     scratch.write("datasets/charge.csv", CHARGE_CSV);
     let path = scratch.write("problems/p.toml", &problem);
     let p = Problem::load(&path).expect("valid");
-    let problems = scratch.0.join("problems");
-    assert_eq!(p.experiments[0].data_file.as_deref(), Some(problems.join("../datasets/charge.csv").as_path()));
-    assert_eq!(p.report_out.as_deref(), Some(problems.join("../reports/rc").as_path()));
+    // Relative to the problem file's folder, with the `..` step taken: datasets/ is a sibling.
+    assert_eq!(p.experiments[0].data_file.as_deref(), Some(scratch.0.join("datasets/charge.csv").as_path()));
+    assert_eq!(p.report_out.as_deref(), Some(scratch.0.join("reports/rc").as_path()));
     assert_eq!(p.n_data(), 7);
 }
 
