@@ -175,3 +175,28 @@ fn dopri5_and_esdirk5_agree_on_every_shipped_problem() {
         );
     }
 }
+
+/// The DC motor drive's current i is a stiff component (eigenvalue -R/L = -1e5 1/s). Observed
+/// at the sample times, esdirk5 at rtol 1e-8 must stay within its global error, a few tens of
+/// rtol times the peak over 30 s of forced oscillation, against dopri5 at rtol 1e-12 (whose own
+/// error is negligible). Interpolating across the step (slopes f(y) amplify y's admissible error
+/// by 1e5) gave 8e-5 of the peak: 8000 rtol; landing on the samples brings it to about 1e-7.
+#[test]
+fn a_stiff_state_is_accurate_at_every_sample() {
+    use ident::model::{self, Constants, Options};
+    use ident::ode::{simulate, Method, OdeProblem, SolverOptions};
+    let m = model::build("dc_motor_drive", &Options::new(), &Constants::new()).unwrap();
+    let mut p = m.info().default_parameters();
+    p[0] = 16.70678;
+    p[1] = 227.9297;
+    let x0 = m.info().default_x0();
+    let times: Vec<f64> = (0..=300).map(|k| k as f64 * 0.1).collect();
+    let prob = OdeProblem { model: m.as_ref(), p: &p, t0: 0.0, x0: &x0, t_out: &times, sensitivities: None };
+    let opts = SolverOptions { rtol: 1e-8, atol: 1e-10, ..SolverOptions::default() };
+    let got = simulate(&prob, Method::Esdirk5, &opts).unwrap();
+    let reference = simulate(&prob, Method::Dopri5, &SolverOptions { rtol: 1e-12, atol: 1e-14, ..opts }).unwrap();
+    let peak = (0..times.len()).map(|k| reference.state(k)[0].abs()).fold(0.0, f64::max);
+    let err = (0..times.len()).map(|k| (got.state(k)[0] - reference.state(k)[0]).abs()).fold(0.0, f64::max);
+    eprintln!("current i: max error {:.2e} of the peak ({:.1} rtol)", err / peak, err / peak / 1e-8);
+    assert!(err / peak < 50.0 * 1e-8, "{:e}", err / peak);
+}

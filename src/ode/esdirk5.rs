@@ -555,6 +555,18 @@ pub fn integrate(
             if last {
                 h = t_end - t;
             }
+            // On a stiff step (h |J| > 1) the step ends land on the samples. The interpolant's
+            // end slopes are F(y_new), and in a stiff component F multiplies y_new's admissible
+            // error by the stiffness (1e5 1/s for a motor current): between step ends that
+            // error, times h, would reach the samples far above the tolerance. At a step end the
+            // sample is y_new itself, error-controlled. Costs at most one step per sample.
+            let mut natural_h = None;
+            if !last && h * st.newton.jacobian_norm() > 1.0 {
+                if let Some(ts) = out.next_time().filter(|&ts| ts > t && ts < t + h) {
+                    natural_h = Some(h);
+                    h = ts - t;
+                }
+            }
             let t_new = if last { t_end } else { t + h };
 
             if factored_for != Some(h) {
@@ -622,7 +634,11 @@ pub fn integrate(
                 if last {
                     break;
                 }
-                let ratio = fac.clamp(MIN_RATIO, if rejected_last { 1.0 } else { MAX_RATIO });
+                let mut ratio = fac.clamp(MIN_RATIO, if rejected_last { 1.0 } else { MAX_RATIO });
+                // After landing on a sample, go on with the step the error control had chosen.
+                if let Some(hn) = natural_h {
+                    ratio = ratio.max(hn / h);
+                }
                 rejected_last = false;
                 shrink = Shrink::ErrorTest;
                 if st.theta_max > THETA_REFRESH {

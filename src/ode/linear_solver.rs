@@ -234,6 +234,18 @@ impl NewtonMatrix {
         finite
     }
 
+    /// The largest absolute row sum of the loaded J: a bound on its spectral radius.
+    pub fn jacobian_norm(&self) -> f64 {
+        let row = match self.layout {
+            Layout::Dense => self.n,
+            Layout::Band { kl, ku, .. } => kl + ku + 1,
+        };
+        if row == 0 {
+            return 0.0;
+        }
+        self.jacobian.chunks(row).map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
+    }
+
     /// Forms and factors `M = I - hgamma J`.
     pub fn factor(&mut self, hgamma: f64) -> Result<(), Singular> {
         let n = self.n;

@@ -1,6 +1,6 @@
-//! Output at the sample times from each accepted step's interpolant, so that the step size is
-//! chosen by the error control alone and never shortened to hit a sample (Hairer, Norsett &
-//! Wanner, "Solving ODEs I", section II.6, dense output).
+//! Output at the sample times from each accepted step's interpolant (Hairer, Norsett & Wanner,
+//! "Solving ODEs I", section II.6, dense output). Only the implicit method on a stiff step lands
+//! on a sample instead (see `esdirk5::integrate`).
 
 use super::{DenseOutput, DensePiece};
 
@@ -27,6 +27,11 @@ impl<'a> SampleOutput<'a> {
             sensitivities: vec![0.0; t_out.len() * n * m],
             dense: keep_dense.then(DenseOutput::default),
         }
+    }
+
+    /// The first sample time not yet written.
+    pub fn next_time(&self) -> Option<f64> {
+        self.t_out.get(self.next).copied()
     }
 
     pub fn is_complete(&self) -> bool {

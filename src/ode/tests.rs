@@ -86,11 +86,11 @@ fn a_sample_at_t0_gets_the_initial_values() {
 /// 3.3/3000, so it needs some thousands of steps but gets there).
 /// Esdirk5 at rtol 1e-6: the slow component y1 must agree to 1e-6 relative at every sample
 /// (global error of a few tolerances on a dissipative problem), and both components at the
-/// end time, which a step lands on exactly, to 1e-5 (y2 is the stiff component; its global
-/// error is a few tolerances as well). Between step ends y2 comes from the Hermite interpolant,
-/// whose derivative data f(y) carry y2's error amplified by the stiffness (3000 x): the
-/// interpolated y2 is only good to about 2e-4 relative here, and that is asserted as a bound,
-/// not hidden. Work: Dopri5's step count is bounded below by stability, about
+/// end time to 1e-5 (y2 is the stiff component; its global error is a few tolerances as
+/// well). On stiff steps the step ends land on the samples, so y2 is error-controlled at every
+/// sample too: 1e-5, ten tolerances. (Interpolated between step ends, y2 would be good to only
+/// about 2e-4: the interpolant's slopes f(y) carry y2's error amplified by the stiffness, 3000 x.)
+/// Work: Dopri5's step count is bounded below by stability, about
 /// 0.5 * 3000 / 3.3 = 450 steps whatever the tolerance, while the implicit method's count
 /// follows the accuracy of the slow motion alone; a factor 10 is asserted.
 #[test]
@@ -116,7 +116,7 @@ fn stiff_van_der_pol_esdirk_matches_reference_with_far_fewer_steps() {
     println!("esdirk5 vs reference: y1 {slow:.2e}, y2 {stiff:.2e}, at t = 0.5: {:.2e} {:.2e}", rel(last, 0), rel(last, 1));
     assert!(slow < 1e-6, "{slow}");
     assert!(rel(last, 0) < 1e-5 && rel(last, 1) < 1e-5);
-    assert!(stiff < 1e-3, "{stiff}");
+    assert!(stiff < 1e-5, "{stiff}");
     assert!(10 * esdirk.stats.steps < dopri.stats.steps, "{} vs {}", esdirk.stats.steps, dopri.stats.steps);
 }
 
