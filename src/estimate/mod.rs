@@ -39,6 +39,13 @@ pub trait ResidualModel: Sync {
     fn n_residuals(&self) -> usize;
     /// Residuals at natural-unit parameters p, and dr/dp (n_residuals x n_params) when asked.
     fn evaluate(&self, p: &[f64], jacobian: bool) -> Result<Evaluation, EvaluationError>;
+
+    /// Whether the Jacobian costs little beyond the residuals when computed with them (forward
+    /// sensitivities: about twice a plain evaluation, against a second full evaluation). Then
+    /// every residual evaluation brings its Jacobian along, and an accepted step needs none.
+    fn jacobian_with_residuals(&self) -> bool {
+        false
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -527,6 +534,8 @@ struct WeightedResiduals<'a> {
     model: &'a dyn ResidualModel,
     scales: &'a [Scale],
     divisor: Vec<f64>,
+    /// The Jacobian (natural units) computed with the latest residuals, and where.
+    jacobian_cache: std::sync::Mutex<Option<(DVector<f64>, DMatrix<f64>)>>,
 }
 
 impl WeightedResiduals<'_> {
@@ -561,7 +570,11 @@ impl Operator for WeightedResiduals<'_> {
     type Output = DVector<f64>;
 
     fn apply(&self, theta: &DVector<f64>) -> Result<DVector<f64>, argmin::core::Error> {
-        let e = self.evaluate(theta, false)?;
+        let joint = self.model.jacobian_with_residuals();
+        let e = self.evaluate(theta, joint)?;
+        if let Some(j) = &e.jacobian {
+            *self.jacobian_cache.lock().unwrap_or_else(|p| p.into_inner()) = Some((theta.clone(), j.clone()));
+        }
         Ok(e.residuals
             .component_div(&DVector::from_column_slice(&self.divisor)))
     }
@@ -572,11 +585,15 @@ impl Jacobian for WeightedResiduals<'_> {
     type Jacobian = DMatrix<f64>;
 
     fn jacobian(&self, theta: &DVector<f64>) -> Result<DMatrix<f64>, argmin::core::Error> {
-        let e = self.evaluate(theta, true)?;
+        let cached = self.jacobian_cache.lock().unwrap_or_else(|p| p.into_inner()).take();
+        let j = match cached {
+            Some((at, j)) if at == *theta => j,
+            _ => self
+                .evaluate(theta, true)?
+                .jacobian
+                .ok_or_else(|| argmin::core::Error::msg("the model returned no Jacobian"))?,
+        };
         let (n, m) = (self.model.n_residuals(), theta.len());
-        let j = e
-            .jacobian
-            .ok_or_else(|| argmin::core::Error::msg("the model returned no Jacobian"))?;
         if j.shape() != (n, m) {
             return Err(argmin::core::Error::msg(format!(
                 "the model returned a {:?} Jacobian, expected ({n}, {m})",
@@ -615,6 +632,7 @@ fn local_fit(
         model,
         scales: &scales,
         divisor: vec![1.0; n],
+        jacobian_cache: std::sync::Mutex::new(None),
     };
     let mut counters = Counters::default();
     if !estimated.is_empty() {

@@ -271,6 +271,10 @@ impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
         self.slots.len()
     }
 
+    fn jacobian_with_residuals(&self) -> bool {
+        self.differentiation == Differentiation::Forward
+    }
+
     fn evaluate(&self, theta: &[f64], jacobian: bool) -> Result<crate::estimate::Evaluation, crate::estimate::EvaluationError> {
         use nalgebra::{DMatrix, DVector};
         let fail = |message: String| crate::estimate::EvaluationError { message };

@@ -605,9 +605,13 @@ pub fn integrate(
                     continue;
                 }
             };
-            // F(t_new, y_new) serves the dense output and is the next step's K_1; a non-finite
-            // one rejects this step.
-            let finite = err_norm.is_finite() && sys.derivative(t_new, &st.y_new, &mut f_new);
+            // The last stage's K_7 = (Z_7 - base_7) / (h gamma) is F(t_new, y_new) up to the
+            // Newton error (stiffly accurate: Z_7 = y_new): it serves the dense output and is
+            // the next step's K_1 (first same as last), one evaluation a step saved.
+            let finite = err_norm.is_finite() && all_finite(&st.y_new);
+            if finite {
+                f_new.copy_from_slice(&st.k[(STAGES - 1) * len..STAGES * len]);
+            }
             if !finite {
                 sys.stats.rejected_steps += 1;
                 nonfinite_run += 1;
