@@ -179,7 +179,7 @@ fn nozzle_rows() -> Result<Vec<Row>, String> {
                 Method::Dopri5 => DOPRI5_NOZZLE_MAX_STEPS,
                 Method::Esdirk5 => SolverOptions::default().max_steps,
             };
-            let solver = SolverOptions { rtol: RTOL, atol: NOZZLE_ATOL, max_steps, keep_dense: false };
+            let solver = SolverOptions { rtol: RTOL, atol: NOZZLE_ATOL, max_steps, ..SolverOptions::default() };
             let measured = measure(&|| ode::simulate(&ode_problem, method, &solver));
             rows.push(Row {
                 case: format!("nozzle, nodes = {nodes}"),

@@ -86,7 +86,17 @@ pub fn fit(problem: &Problem, overrides: Overrides, progress: &(dyn Fn(usize) + 
         analyses.push(analysis);
     }
 
-    let residual_model = ProblemResiduals::new(problem, methods.clone(), differentiation);
+    let interpolate_stiff = problem
+        .experiments
+        .iter()
+        .zip(&analyses)
+        .map(|(exp, a)| {
+            let (p, x0) = layout.apply(exp, &initial);
+            objective::observes_only_slow_states(exp, &p, &x0, a.h_accuracy)
+        })
+        .collect();
+    let residual_model =
+        ProblemResiduals::new(problem, methods.clone(), differentiation).interpolating_stiff(interpolate_stiff);
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
     let seed = overrides.seed.unwrap_or(problem.fit.seed);
     let config = configuration(problem, &residual_model, starts, seed);

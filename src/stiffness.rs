@@ -91,7 +91,10 @@ pub fn analyse(
     let span = t_end - t0;
     let times: Vec<f64> = (1..=POINTS_ALONG).map(|k| t0 + span * k as f64 / POINTS_ALONG as f64).collect();
     let problem = OdeProblem { model, p, t0, x0, t_out: &times, sensitivities: None };
-    let trajectory = ode::simulate(&problem, Method::Esdirk5, &SolverOptions { keep_dense: true, ..*options })?;
+    // The steps must be the accuracy-limited ones, not shortened to land on the analysis points
+    // (whose states only feed eigenvalues): the stiff components may be interpolated.
+    let opts = SolverOptions { keep_dense: true, interpolate_stiff: true, ..*options };
+    let trajectory = ode::simulate(&problem, Method::Esdirk5, &opts)?;
     let n = x0.len();
     let eigen_method = if n <= MAX_DENSE_EIGEN { EigenMethod::Exact } else { EigenMethod::GershgorinBound };
 

@@ -81,6 +81,29 @@ pub fn analyse(problem: &Problem, exp: &Experiment, p: &[f64], x0: &[f64]) -> Re
     stiffness::analyse(exp.model.as_ref(), p, exp.t0, x0, t_end, &solver_options(problem))
 }
 
+/// Whether every observable of `exp` reads only slow states: states whose Jacobian row sum at
+/// (t0, x0) times the typical step `h` is at most one, so that the interpolant's slope error in
+/// them (that row times the states' admissible errors) adds at most about one tolerance. Then
+/// the implicit method may interpolate the stiff states between step ends
+/// (`SolverOptions::interpolate_stiff`): the observables never see that interpolation error.
+/// Dependence is read off the output Jacobian by dual numbers, so structural zeros are exact.
+pub fn observes_only_slow_states(exp: &Experiment, p: &[f64], x0: &[f64], h: f64) -> bool {
+    let model = exp.model.as_ref();
+    let n = x0.len();
+    let mut row_sum = vec![0.0; n];
+    model.jacobian_x(exp.t0, x0, p, &mut |i, _, v| row_sum[i] += v.abs());
+    let no = model.info().n_outputs();
+    let (mut y, mut dy) = (vec![0.0; no], vec![0.0; no]);
+    let vp = vec![0.0; p.len()];
+    let mut vx = vec![0.0; n];
+    (0..n).filter(|&i| !(h * row_sum[i] <= 1.0)).all(|j| {
+        vx.iter_mut().for_each(|v| *v = 0.0);
+        vx[j] = 1.0;
+        model.outputs_jvp(exp.t0, x0, p, &vx, &vp, &mut y, &mut dy);
+        exp.observables.iter().all(|o| dy[o.output_index] == 0.0)
+    })
+}
+
 pub fn solver_options(problem: &Problem) -> SolverOptions {
     SolverOptions { rtol: problem.solver.rtol, atol: problem.solver.atol, ..SolverOptions::default() }
 }
@@ -189,6 +212,9 @@ pub struct ProblemResiduals<'a> {
     options: SolverOptions,
     slots: Vec<Slot>,
     differentiation: Differentiation,
+    /// Per experiment: whether its stiff states may be interpolated (see
+    /// [`observes_only_slow_states`]).
+    interpolate_stiff: Vec<bool>,
     work: std::sync::Mutex<Stats>,
 }
 
@@ -202,8 +228,15 @@ impl<'a> ProblemResiduals<'a> {
             options: solver_options(problem),
             slots: slots(problem),
             differentiation,
+            interpolate_stiff: vec![false; problem.experiments.len()],
             work: std::sync::Mutex::new(Stats::default()),
         }
+    }
+
+    /// Lets the experiments flagged true interpolate their stiff states.
+    pub fn interpolating_stiff(mut self, flags: Vec<bool>) -> Self {
+        self.interpolate_stiff = flags;
+        self
     }
 
     pub fn layout(&self) -> &Layout {
@@ -231,10 +264,11 @@ impl<'a> ProblemResiduals<'a> {
     /// Every experiment's prediction at estimated values `theta`, with sensitivities if asked.
     pub fn predictions(&self, theta: &[f64], sensitivities: bool) -> Result<Vec<Prediction>, String> {
         let mut out = Vec::with_capacity(self.problem.experiments.len());
-        for (exp, &method) in self.problem.experiments.iter().zip(&self.methods) {
+        for ((exp, &method), &interpolate_stiff) in self.problem.experiments.iter().zip(&self.methods).zip(&self.interpolate_stiff) {
             let (p, x0) = self.layout.apply(exp, theta);
             let seeds = sensitivities.then(|| self.layout.seeds(exp));
-            let result = predict(exp, &p, &x0, method, &self.options, seeds.as_ref());
+            let options = SolverOptions { interpolate_stiff, ..self.options };
+            let result = predict(exp, &p, &x0, method, &options, seeds.as_ref());
             let mut work = self.work.lock().unwrap_or_else(|e| e.into_inner());
             match result {
                 Ok(prediction) => {

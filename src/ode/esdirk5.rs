@@ -161,7 +161,7 @@ pub struct Stepper {
     y_prev: Vec<f64>,
     f_prev: Vec<f64>,
     predictor: Vec<f64>,
-    /// Scales atol + rtol |y0| of the Newton norm.
+    /// Weights 1 / (atol + rtol |y0|) of the Newton norm.
     scale: Vec<f64>,
     z: Vec<f64>,
     f: Vec<f64>,
@@ -172,12 +172,12 @@ pub struct Stepper {
     pub theta_max: f64,
 }
 
-/// RMS of `v_i / sc_i`.
-fn scaled_rms(v: &[f64], sc: &[f64]) -> f64 {
+/// RMS of `v_i w_i`.
+fn scaled_rms(v: &[f64], weight: &[f64]) -> f64 {
     if v.is_empty() {
         return 0.0;
     }
-    (v.iter().zip(sc).map(|(x, s)| (x / s) * (x / s)).sum::<f64>() / v.len() as f64).sqrt()
+    (v.iter().zip(weight).map(|(x, w)| (x * w) * (x * w)).sum::<f64>() / v.len() as f64).sqrt()
 }
 
 impl Stepper {
@@ -216,8 +216,9 @@ impl Stepper {
 
     /// Sets the Newton scales from the step's starting point.
     pub fn set_scale(&mut self, y: &[f64]) {
+        // Stored as weights 1 / sc_i: the Newton norms, several a stage, then multiply.
         for (s, yi) in self.scale.iter_mut().zip(y) {
-            *s = (self.atol + self.rtol * yi.abs()).max(f64::MIN_POSITIVE);
+            *s = 1.0 / (self.atol + self.rtol * yi.abs()).max(f64::MIN_POSITIVE);
         }
     }
 
@@ -561,7 +562,7 @@ pub fn integrate(
             // error, times h, would reach the samples far above the tolerance. At a step end the
             // sample is y_new itself, error-controlled. Costs at most one step per sample.
             let mut natural_h = None;
-            if !last && h * st.newton.jacobian_norm() > 1.0 {
+            if !last && !options.interpolate_stiff && h * st.newton.jacobian_norm() > 1.0 {
                 if let Some(ts) = out.next_time().filter(|&ts| ts > t && ts < t + h) {
                     natural_h = Some(h);
                     h = ts - t;

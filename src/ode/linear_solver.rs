@@ -15,7 +15,8 @@ use crate::model::{Model, Sparsity};
 pub struct Singular;
 
 /// Factors the row-major `n x n` matrix `a` in place (L unit lower, U upper) with partial
-/// pivoting; `pivots[k]` is the row swapped with row k at step k.
+/// pivoting; `pivots[k]` is the row swapped with row k at step k. U's diagonal is stored as its
+/// reciprocals: the solves, many per factorisation, then multiply instead of divide.
 pub fn dense_lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), Singular> {
     for k in 0..n {
         let mut p = k;
@@ -37,9 +38,10 @@ pub fn dense_lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<
                 a.swap(k * n + j, p * n + j);
             }
         }
-        let pivot = a[k * n + k];
+        let inverse = 1.0 / a[k * n + k];
+        a[k * n + k] = inverse;
         for i in k + 1..n {
-            let l = a[i * n + k] / pivot;
+            let l = a[i * n + k] * inverse;
             a[i * n + k] = l;
             if l != 0.0 {
                 for j in k + 1..n {
@@ -53,22 +55,21 @@ pub fn dense_lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<
 
 /// Solves `A x = b` in place from the factors of [`dense_lu_factor`].
 pub fn dense_lu_solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
-    for k in 0..n {
-        b.swap(k, pivots[k]);
+    let (lu, b) = (&lu[..n * n], &mut b[..n]);
+    for (k, &p) in pivots[..n].iter().enumerate() {
+        b.swap(k, p);
     }
-    for i in 0..n {
-        let mut s = b[i];
-        for j in 0..i {
-            s -= lu[i * n + j] * b[j];
-        }
-        b[i] = s;
+    // Row slices and zipped iterators: no index checks in the inner products.
+    for i in 1..n {
+        let (solved, rest) = b.split_at_mut(i);
+        let row = &lu[i * n..i * n + i];
+        rest[0] -= row.iter().zip(solved.iter()).map(|(l, x)| l * x).sum::<f64>();
     }
     for i in (0..n).rev() {
-        let mut s = b[i];
-        for j in i + 1..n {
-            s -= lu[i * n + j] * b[j];
-        }
-        b[i] = s / lu[i * n + i];
+        let (head, solved) = b.split_at_mut(i + 1);
+        let row = &lu[i * n + i + 1..(i + 1) * n];
+        let s = head[i] - row.iter().zip(solved.iter()).map(|(u, x)| u * x).sum::<f64>();
+        head[i] = s * lu[i * n + i];
     }
 }
 
@@ -102,7 +103,8 @@ impl BandShape {
     }
 }
 
-/// Band LU with partial pivoting in place (LAPACK `dgbtf2`'s algorithm on row-major storage).
+/// Band LU with partial pivoting in place (LAPACK `dgbtf2`'s algorithm on row-major storage),
+/// U's diagonal stored as reciprocals like the dense LU.
 pub fn band_lu_factor(ab: &mut [f64], shape: BandShape, pivots: &mut [usize]) -> Result<(), Singular> {
     let BandShape { n, kl, ku } = shape;
     for k in 0..n {
@@ -128,10 +130,13 @@ pub fn band_lu_factor(ab: &mut [f64], shape: BandShape, pivots: &mut [usize]) ->
                 ab.swap(shape.index(k, j), shape.index(p, j));
             }
         }
-        let pivot = ab[shape.index(k, k)];
+        let kk = shape.index(k, k);
+        let inverse = 1.0 / ab[kk];
+        // Stored inverted, as in the dense LU.
+        ab[kk] = inverse;
         for i in k + 1..=last_row {
             let ik = shape.index(i, k);
-            let l = ab[ik] / pivot;
+            let l = ab[ik] * inverse;
             ab[ik] = l;
             if l != 0.0 {
                 for j in k + 1..=last_col {
@@ -161,7 +166,7 @@ pub fn band_lu_solve(ab: &[f64], shape: BandShape, pivots: &[usize], b: &mut [f6
         for j in k + 1..=(k + ku + kl).min(n - 1) {
             s -= ab[shape.index(k, j)] * b[j];
         }
-        b[k] = s / ab[shape.index(k, k)];
+        b[k] = s * ab[shape.index(k, k)];
     }
 }
 

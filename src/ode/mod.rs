@@ -68,11 +68,16 @@ pub struct SolverOptions {
     pub max_steps: usize,
     /// Keep the dense output of every step in the trajectory (for adjoints and plotting).
     pub keep_dense: bool,
+    /// Let the implicit method interpolate stiff components between step ends instead of
+    /// landing on the samples. Interpolated, a stiff component carries its admissible error
+    /// times the stiffness times h; a caller that reads only slow components (an observed
+    /// motor speed, not its current) may accept that and save up to one step per sample.
+    pub interpolate_stiff: bool,
 }
 
 impl Default for SolverOptions {
     fn default() -> Self {
-        SolverOptions { rtol: 1e-8, atol: 1e-10, max_steps: 5_000_000, keep_dense: false }
+        SolverOptions { rtol: 1e-8, atol: 1e-10, max_steps: 5_000_000, keep_dense: false, interpolate_stiff: false }
     }
 }
 
