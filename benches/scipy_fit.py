@@ -12,7 +12,7 @@ rtol/step relative: about 1 with the default step (the Jacobian is mostly integr
 scipy's `cost` is 0.5 sum r^2; ident's objective with the L2 loss is the chi-square sum r^2
 (SPEC.md), so the tables show chi2 = 2 cost to compare like with like. Prints the chi2 reached
 and the work per start, the total wall time, and the ratio to ident's fit time (read from the
-JSON; run both on the same machine in the same session).
+JSON; run both on the same machine, one after the other).
 
 Run from the project root:  python3 benches/scipy_fit.py [--starts N]
 (--starts N runs only the first N starts and scales the total time by 20/N, saying so.)

@@ -231,20 +231,8 @@ fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
 /// Data as points, the fitted model as a line through its values at the sample times.
 fn fit(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
     let (exp, obs) = observable(s, e, o)?;
-    let data: Vec<(f64, f64)> = obs
-        .times
-        .iter()
-        .zip(&obs.data)
-        .map(|(&t, &y)| (t, y))
-        .filter(|(t, y)| t.is_finite() && y.is_finite())
-        .collect();
-    let model: Vec<(f64, f64)> = obs
-        .times
-        .iter()
-        .zip(&obs.model)
-        .map(|(&t, &y)| (t, y))
-        .filter(|(t, y)| t.is_finite() && y.is_finite())
-        .collect();
+    let data = finite_points(&obs.times, &obs.data);
+    let model = finite_points(&obs.times, &obs.model);
     let (x0, x1) = span(obs.times.iter().copied());
     let (y0, y1) = span(data.iter().chain(&model).map(|p| p.1));
     let corner = quiet_corner(&[data.as_slice(), model.as_slice()].concat(), (x0, x1), (y0, y1));
@@ -292,16 +280,15 @@ fn band(loss: &str) -> (f64, &'static str) {
     }
 }
 
+/// (t, y) pairs where both are finite: skipped data cells are left out of a plot.
+fn finite_points(times: &[f64], values: &[f64]) -> Vec<(f64, f64)> {
+    times.iter().zip(values).map(|(&t, &y)| (t, y)).filter(|(t, y)| t.is_finite() && y.is_finite()).collect()
+}
+
 /// Weighted residuals against time, with zero and the 95% band of the noise model.
 fn residuals(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
     let (exp, obs) = observable(s, e, o)?;
-    let points: Vec<(f64, f64)> = obs
-        .times
-        .iter()
-        .zip(&obs.residuals)
-        .map(|(&t, &r)| (t, r))
-        .filter(|(t, r)| t.is_finite() && r.is_finite())
-        .collect();
+    let points = finite_points(&obs.times, &obs.residuals);
     let (z, noise) = band(&s.goodness.loss);
     let (x0, x1) = span(obs.times.iter().copied());
     let m = points.iter().fold(z, |m, p| m.max(p.1.abs())) * 1.1;
