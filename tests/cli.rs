@@ -8,38 +8,15 @@
 //! section 7), the statistics conventions and output keys of SPEC.md, the shipped datasets.
 
 mod cli_support;
+mod common;
 
 use std::path::Path;
 
-use cli_support::{assert_failure, assert_success, assert_usage_error, ident, repo, Scratch, Table};
+use cli_support::{assert_failure, assert_success, assert_usage_error, ident, Table};
+use common::{root as repo, Scratch, CHARGE_CSV, RC_BASE as BASE};
 use serde_json::Value;
 
 // ---- bad input: exit 1, one line naming the culprit ----
-
-/// Seven samples of Vc(t) = 1 - exp(-t) (R C = 1 s), rounded: a plausible charge curve.
-const CHARGE_CSV: &str = "t,Vc\n0,0\n0.5,0.3935\n1,0.6321\n1.5,0.7769\n2,0.8647\n2.5,0.9179\n3,0.9502\n";
-
-/// A valid problem on `rc_circuit` (parameters R, C; constant V0; state and output Vc), edited
-/// by each malformed case.
-const BASE: &str = r#"name = "rc"
-
-[model]
-kind = "rc_circuit"
-
-[[parameters]]
-name = "R"
-initial = 500.0
-lower = 10.0
-upper = 1e4
-scale = "log"
-
-[[experiments]]
-name = "charge"
-data = "charge.csv"
-  [[experiments.observables]]
-  output = "Vc"
-  sigma = 0.01
-"#;
 
 /// The commands that read a problem file, as run on `p.toml` in the scratch folder.
 fn commands() -> [Vec<&'static str>; 3] {

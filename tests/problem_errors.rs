@@ -8,67 +8,19 @@
 //! simple enough to check the built models by hand.
 
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use ident::problem::{
     GradientKind, IntegratorChoice, Loss, Problem, ProblemError, Scale, Sense, Sigma, Target, DEFAULT_ATOL,
     DEFAULT_HUBER_DELTA, DEFAULT_MAX_ITER, DEFAULT_RTOL, DEFAULT_SEED, DEFAULT_STARTS,
 };
 
-/// A fresh folder under the system's temp dir, removed when dropped.
-struct Scratch(PathBuf);
+mod common;
 
-impl Scratch {
-    fn new() -> Scratch {
-        static COUNT: AtomicUsize = AtomicUsize::new(0);
-        let n = COUNT.fetch_add(1, Ordering::SeqCst);
-        let dir = std::env::temp_dir().join(format!("ident-problem-errors-{}-{n}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).expect("temp dir");
-        Scratch(dir)
-    }
-
-    fn write(&self, name: &str, text: &str) -> PathBuf {
-        let path = self.0.join(name);
-        std::fs::create_dir_all(path.parent().expect("parent")).expect("folder");
-        std::fs::write(&path, text).expect("write");
-        path
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-/// Eleven samples of Vc(t) = 1 - exp(-t) (R C = 1 s), rounded: a plausible charge curve.
-const CHARGE_CSV: &str = "t,Vc\n0,0\n0.5,0.3935\n1,0.6321\n1.5,0.7769\n2,0.8647\n2.5,0.9179\n3,0.9502\n";
-
-/// A valid problem, edited by the malformed cases.
-const BASE: &str = r#"name = "rc"
-
-[model]
-kind = "rc_circuit"
-
-[[parameters]]
-name = "R"
-initial = 500.0
-lower = 10.0
-upper = 1e4
-scale = "log"
-
-[[experiments]]
-name = "charge"
-data = "charge.csv"
-  [[experiments.observables]]
-  output = "Vc"
-  sigma = 0.01
-"#;
+use common::{Scratch, CHARGE_CSV, RC_BASE as BASE};
 
 /// Writes the problem (and the data files) and loads it.
 fn load(problem: &str, files: &[(&str, &str)]) -> (Scratch, PathBuf, Result<Problem, ProblemError>) {
-    let scratch = Scratch::new();
+    let scratch = Scratch::new("problem-errors");
     for (name, text) in files {
         scratch.write(name, text);
     }
@@ -148,7 +100,7 @@ fn unknown_scale_word() {
 
 #[test]
 fn unreadable_problem_file() {
-    let scratch = Scratch::new();
+    let scratch = Scratch::new("problem-errors");
     let path = scratch.0.join("absent.toml");
     let m = Problem::load(&path).unwrap_err().to_string();
     assert_one_line(&m);
@@ -380,7 +332,7 @@ fn empty_data_file() {
 #[test]
 fn data_path_shown_without_parent_steps() {
     let problem = BASE.replace("data = \"charge.csv\"", "data = \"../datasets/charge.csv\"");
-    let scratch = Scratch::new();
+    let scratch = Scratch::new("problem-errors");
     scratch.write("datasets/charge.csv", "t,Vc\n0,0\n1,x\n");
     let path = scratch.write("problems/p.toml", &problem);
     let m = Problem::load(&path).unwrap_err().to_string();
@@ -505,7 +457,7 @@ fn a_fixed_parameter_defaults_to_the_model_value() {
 fn paths_are_resolved_against_the_problem_file() {
     let problem = BASE.replace("data = \"charge.csv\"", "data = \"../datasets/charge.csv\"")
         + "\n[report]\nout = \"../reports/rc\"\n";
-    let scratch = Scratch::new();
+    let scratch = Scratch::new("problem-errors");
     scratch.write("datasets/charge.csv", CHARGE_CSV);
     let path = scratch.write("problems/p.toml", &problem);
     let p = Problem::load(&path).expect("valid");

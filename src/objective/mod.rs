@@ -48,9 +48,8 @@ pub fn predict(
         for (o, obs) in exp.observables.iter().enumerate() {
             values[o][k] = y[obs.output_index];
         }
-        for j in 0..n_dir {
-            let s = seeds.expect("directions come from seeds");
-            model.outputs_jvp(t, x, p, trajectory.sensitivity(k, j), &s.dp[j], &mut y, &mut dy);
+        for (j, dp) in seeds.iter().flat_map(|s| s.dp.iter()).enumerate() {
+            model.outputs_jvp(t, x, p, trajectory.sensitivity(k, j), dp, &mut y, &mut dy);
             for (o, obs) in exp.observables.iter().enumerate() {
                 sensitivities[o][j][k] = dy[obs.output_index];
             }

@@ -2,7 +2,7 @@
 //! folders, fits with a quiet progress callback, and synthetic data sets made by simulating a
 //! model at known true values and adding seeded Gaussian noise.
 //!
-//! Every test binary uses a part of this module only.
+//! Also the fixtures of the bad-input tests. Every test binary uses a part of this module only.
 #![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
@@ -44,6 +44,31 @@ pub fn shipped(name: &str) -> Problem {
     load(&root().join("problems").join(format!("{name}.toml")))
 }
 
+/// Seven samples of Vc(t) = 1 - exp(-t) (R C = 1 s), rounded: a plausible charge curve.
+pub const CHARGE_CSV: &str = "t,Vc\n0,0\n0.5,0.3935\n1,0.6321\n1.5,0.7769\n2,0.8647\n2.5,0.9179\n3,0.9502\n";
+
+/// A valid problem on `rc_circuit` (parameters R, C; constant V0; state and output Vc) reading
+/// `charge.csv`, which the bad-input tests edit into malformed ones.
+pub const RC_BASE: &str = r#"name = "rc"
+
+[model]
+kind = "rc_circuit"
+
+[[parameters]]
+name = "R"
+initial = 500.0
+lower = 10.0
+upper = 1e4
+scale = "log"
+
+[[experiments]]
+name = "charge"
+data = "charge.csv"
+  [[experiments.observables]]
+  output = "Vc"
+  sigma = 0.01
+"#;
+
 /// A fresh folder under the system's temp dir, removed when dropped.
 pub struct Scratch(pub PathBuf);
 
@@ -63,8 +88,16 @@ impl Scratch {
 
     pub fn write(&self, name: &str, text: &str) -> PathBuf {
         let path = self.path(name);
+        if let Some(dir) = path.parent() {
+            std::fs::create_dir_all(dir).unwrap_or_else(|e| panic!("{}: {e}", dir.display()));
+        }
         std::fs::write(&path, text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         path
+    }
+
+    pub fn read(&self, name: &str) -> String {
+        let path = self.path(name);
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
     }
 
     /// Writes `text` as `name` and loads it as a problem.
