@@ -166,7 +166,7 @@ pub struct Stepper {
     z: Vec<f64>,
     f: Vec<f64>,
     delta: Vec<f64>,
-    /// Rate estimate carried from stage to stage (Hairer's `faccon`).
+    /// Rate estimate carried from stage to stage, grown once a step (Hairer's `faccon`).
     eta_old: f64,
     /// Largest contraction rate seen in the current step.
     pub theta_max: f64,
@@ -295,6 +295,10 @@ impl Stepper {
         let (n, len) = (self.n, self.len);
         let hg = h * self.tab.gamma;
         self.theta_max = 0.0;
+        // Hairer's faccon: the carried rate estimate grows (x -> x^0.8) once a step, as in
+        // RADAU5, not once a stage: grown at every one of the six stages, a converged estimate
+        // of a nearly linear problem would force a verifying second iteration every few stages.
+        self.eta_old = self.eta_old.max(f64::EPSILON).powf(0.8);
         for i in 1..STAGES {
             let ti = if i == STAGES - 1 { t_new } else { t + self.tab.c[i] * h };
             // base_i = y + h sum_{j<i} a_ij K_j, for the states and every direction.
@@ -315,7 +319,7 @@ impl Stepper {
 
             // The states.
             self.z.copy_from_slice(&self.predictor[..n]);
-            let eta_start = self.eta_old.max(f64::EPSILON).powf(0.8);
+            let eta_start = self.eta_old.max(f64::EPSILON);
             let mut iterations = 0;
             let result = Self::iterate(
                 &self.newton,
