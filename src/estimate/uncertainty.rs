@@ -115,7 +115,7 @@ pub fn analyse(
         v.iter().map(|x| sign * x).collect()
     };
     let mut warnings = vec![];
-    let (covariance, covariance_kind) = match loss {
+    let (mut covariance, covariance_kind) = match loss {
         Loss::L2 => (
             inverse(&eigen, singular),
             "Fisher information (J'J)^-1 of the Gaussian likelihood".to_string(),
@@ -143,6 +143,10 @@ pub fn analyse(
             }
         },
     };
+    // V diag(1/l) V' and the sandwich are symmetric in exact arithmetic only: mirror the mean so
+    // that correlations and reports are exactly symmetric.
+    let mirrored = covariance.transpose();
+    covariance = (&covariance + mirrored) * 0.5;
     let theta_name = |k: usize| match info.scales[k] {
         Scale::Lin => info.names[k].clone(),
         Scale::Log10 => format!("log10({})", info.names[k]),
