@@ -179,7 +179,16 @@ pub struct NewtonMatrix {
     jacobian: Vec<f64>,
     lu: Vec<f64>,
     pivots: Vec<usize>,
+    /// For a small dense M, M^-1 itself (row-major), formed from the LU factors.
+    inverse: Vec<f64>,
 }
+
+/// Up to this many states a dense M is inverted explicitly after its LU factorisation. A step
+/// solves with M some twenty times (Newton iterations, sensitivity stages, error filter), and
+/// forward and back substitution is a chain of dependent operations while a matrix-vector product
+/// is not: at n = 5 the product is several times faster. Its forward error, about
+/// cond(M) eps |x|, is the same order as the substitutions'.
+const SMALL_INVERSE: usize = 8;
 
 enum Layout {
     Dense,
@@ -201,7 +210,8 @@ impl NewtonMatrix {
             Layout::Dense => (n * n, n * n),
             Layout::Band { kl, ku, lu_shape } => (n * (kl + ku + 1), lu_shape.storage_len()),
         };
-        NewtonMatrix { n, layout, jacobian: vec![0.0; jac_len], lu: vec![0.0; lu_len], pivots: vec![0; n] }
+        let inverse = if matches!(layout, Layout::Dense) && n <= SMALL_INVERSE { vec![0.0; n * n] } else { Vec::new() };
+        NewtonMatrix { n, layout, jacobian: vec![0.0; jac_len], lu: vec![0.0; lu_len], pivots: vec![0; n], inverse }
     }
 
     pub fn is_banded(&self) -> bool {
@@ -262,7 +272,18 @@ impl NewtonMatrix {
                 for i in 0..n {
                     self.lu[i * n + i] += 1.0;
                 }
-                dense_lu_factor(&mut self.lu, n, &mut self.pivots)
+                dense_lu_factor(&mut self.lu, n, &mut self.pivots)?;
+                if !self.inverse.is_empty() {
+                    let mut column = [0.0; SMALL_INVERSE];
+                    for j in 0..n {
+                        column[..n].iter_mut().enumerate().for_each(|(i, c)| *c = if i == j { 1.0 } else { 0.0 });
+                        dense_lu_solve(&self.lu, n, &self.pivots, &mut column[..n]);
+                        for i in 0..n {
+                            self.inverse[i * n + j] = column[i];
+                        }
+                    }
+                }
+                Ok(())
             }
             Layout::Band { kl, ku, lu_shape } => {
                 self.lu.iter_mut().for_each(|v| *v = 0.0);
@@ -281,6 +302,14 @@ impl NewtonMatrix {
     /// Solves `M x = b` in place with the last factorisation.
     pub fn solve(&self, b: &mut [f64]) {
         match self.layout {
+            Layout::Dense if !self.inverse.is_empty() => {
+                let n = self.n;
+                let mut x = [0.0; SMALL_INVERSE];
+                for (xi, row) in x.iter_mut().zip(self.inverse.chunks_exact(n)) {
+                    *xi = row.iter().zip(&b[..n]).map(|(a, v)| a * v).sum();
+                }
+                b[..n].copy_from_slice(&x[..n]);
+            }
             Layout::Dense => dense_lu_solve(&self.lu, self.n, &self.pivots, b),
             Layout::Band { lu_shape, .. } => band_lu_solve(&self.lu, lu_shape, &self.pivots, b),
         }
