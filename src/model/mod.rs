@@ -238,6 +238,19 @@ fn with_duals<R>(
             None => buf.extend(values.iter().map(|&v| Dual64::from_re(v))),
         }
     }
+    // Small models (most of them) work on the stack: no thread-local look-up at all.
+    const STACK: usize = 12;
+    if x.len() <= STACK && p.len() <= STACK && n_out <= STACK {
+        let zero = Dual64::from_re(0.0);
+        let (mut xd, mut pd, mut out) = ([zero; STACK], [zero; STACK], [zero; STACK]);
+        for (k, &v) in x.iter().enumerate() {
+            xd[k] = Dual64::new(v, vx.map_or(0.0, |d| d[k]));
+        }
+        for (k, &v) in p.iter().enumerate() {
+            pd[k] = Dual64::new(v, vp.map_or(0.0, |d| d[k]));
+        }
+        return f(&mut xd[..x.len()], &mut pd[..p.len()], &mut out[..n_out]);
+    }
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut bufs) => {
             let [xd, pd, out] = &mut *bufs;
