@@ -9,7 +9,7 @@ use crate::estimate::{
 };
 use crate::objective::{self, Differentiation, Layout, Prediction, ProblemResiduals};
 use crate::ode::{Method, Stats};
-use crate::problem::{self, GradientKind, IntegratorChoice, Problem, ProblemError, Sense, Sigma, Target};
+use crate::problem::{self, GradientKind, IntegratorChoice, Problem, ProblemError, Sense, Sigma};
 use crate::stiffness::{StiffnessAnalysis, StiffnessError};
 
 /// Command-line overrides of the problem's `[fit]` table.
@@ -203,9 +203,4 @@ fn noise_groups(problem: &Problem, slots: &[objective::Slot]) -> Option<NoiseGro
     }
     let names = names.into_iter().map(|n| if n.is_empty() { "fixed sigma".to_string() } else { n }).collect();
     Some(NoiseGroups { group_of, names, estimate })
-}
-
-/// The estimated parameter's target, for reports.
-pub fn is_initial_state(target: &Target) -> bool {
-    matches!(target, Target::InitialState(_))
 }

@@ -121,7 +121,7 @@ impl Layout {
         let estimated = problem.estimated();
         Layout {
             base: problem.parameter_values(),
-            targets: estimated.iter().map(|p| p.target.clone()).collect(),
+            targets: estimated.iter().map(|p| p.target).collect(),
             names: estimated.iter().map(|p| p.name.clone()).collect(),
         }
     }
