@@ -59,17 +59,13 @@ pub fn dense_lu_solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
     for (k, &p) in pivots[..n].iter().enumerate() {
         b.swap(k, p);
     }
-    // Row slices and zipped iterators: no index checks in the inner products.
     for i in 1..n {
-        let (solved, rest) = b.split_at_mut(i);
-        let row = &lu[i * n..i * n + i];
-        rest[0] -= row.iter().zip(solved.iter()).map(|(l, x)| l * x).sum::<f64>();
+        let dot: f64 = (0..i).map(|j| lu[i * n + j] * b[j]).sum();
+        b[i] -= dot;
     }
     for i in (0..n).rev() {
-        let (head, solved) = b.split_at_mut(i + 1);
-        let row = &lu[i * n + i + 1..(i + 1) * n];
-        let s = head[i] - row.iter().zip(solved.iter()).map(|(u, x)| u * x).sum::<f64>();
-        head[i] = s * lu[i * n + i];
+        let dot: f64 = (i + 1..n).map(|j| lu[i * n + j] * b[j]).sum();
+        b[i] = (b[i] - dot) * lu[i * n + i];
     }
 }
 
@@ -179,7 +175,8 @@ pub struct NewtonMatrix {
     jacobian: Vec<f64>,
     lu: Vec<f64>,
     pivots: Vec<usize>,
-    /// For a small dense M, M^-1 itself (row-major), formed from the LU factors.
+    /// For a small dense M, M^-1 itself, row-major with rows padded to `SMALL_INVERSE` entries
+    /// (zeros beyond n) so that the product has a fixed trip count the compiler unrolls.
     inverse: Vec<f64>,
 }
 
@@ -210,7 +207,8 @@ impl NewtonMatrix {
             Layout::Dense => (n * n, n * n),
             Layout::Band { kl, ku, lu_shape } => (n * (kl + ku + 1), lu_shape.storage_len()),
         };
-        let inverse = if matches!(layout, Layout::Dense) && n <= SMALL_INVERSE { vec![0.0; n * n] } else { Vec::new() };
+        let inverse =
+            if matches!(layout, Layout::Dense) && n <= SMALL_INVERSE { vec![0.0; n * SMALL_INVERSE] } else { Vec::new() };
         NewtonMatrix { n, layout, jacobian: vec![0.0; jac_len], lu: vec![0.0; lu_len], pivots: vec![0; n], inverse }
     }
 
@@ -279,7 +277,7 @@ impl NewtonMatrix {
                         column[..n].iter_mut().enumerate().for_each(|(i, c)| *c = if i == j { 1.0 } else { 0.0 });
                         dense_lu_solve(&self.lu, n, &self.pivots, &mut column[..n]);
                         for i in 0..n {
-                            self.inverse[i * n + j] = column[i];
+                            self.inverse[i * SMALL_INVERSE + j] = column[i];
                         }
                     }
                 }
@@ -305,10 +303,11 @@ impl NewtonMatrix {
             Layout::Dense if !self.inverse.is_empty() => {
                 let n = self.n;
                 let mut x = [0.0; SMALL_INVERSE];
-                for (xi, row) in x.iter_mut().zip(self.inverse.chunks_exact(n)) {
-                    *xi = row.iter().zip(&b[..n]).map(|(a, v)| a * v).sum();
+                x[..n].copy_from_slice(&b[..n]);
+                let (rows, _) = self.inverse.as_chunks::<SMALL_INVERSE>();
+                for (bi, row) in b[..n].iter_mut().zip(rows) {
+                    *bi = (0..SMALL_INVERSE).map(|j| row[j] * x[j]).sum();
                 }
-                b[..n].copy_from_slice(&x[..n]);
             }
             Layout::Dense => dense_lu_solve(&self.lu, self.n, &self.pivots, b),
             Layout::Band { lu_shape, .. } => band_lu_solve(&self.lu, lu_shape, &self.pivots, b),
