@@ -245,3 +245,26 @@ atol = 1e-8
         noise.std_error
     );
 }
+
+/// `gradient = "fd"` (central differences of whole simulations) must reach the same minimiser as
+/// forward sensitivities: both stop at a stationary point of the same objective, so the
+/// estimates agree to far below a standard error (the stopping tolerance leaves about 1e-5 SE,
+/// 1e-3 SE is asserted), and the standard errors, computed from Jacobians that differ by the
+/// finite-difference error (step cbrt(rtol), relative error about rtol^(2/3) = 5e-6), to 1e-3.
+#[test]
+fn finite_difference_gradients_reach_the_forward_sensitivity_optimum() {
+    use ident::fit::{fit, Overrides};
+    use ident::problem::GradientKind;
+    let problem = common::shipped("ex2");
+    let run = |gradient| {
+        fit(&problem, Overrides { starts: Some(3), seed: None, gradient: Some(gradient) }, &common::quiet)
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let forward = run(GradientKind::Forward);
+    let fd = run(GradientKind::Fd);
+    for (a, b) in forward.estimate.uncertainty.parameters.iter().zip(&fd.estimate.uncertainty.parameters) {
+        eprintln!("{}: forward {} +- {}, fd {} +- {}", a.name, a.estimate, a.std_error, b.estimate, b.std_error);
+        assert!((a.estimate - b.estimate).abs() < 1e-3 * a.std_error, "{}", a.name);
+        assert!((a.std_error - b.std_error).abs() < 1e-3 * a.std_error, "{}", a.name);
+    }
+}
