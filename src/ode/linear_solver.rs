@@ -175,6 +175,8 @@ pub struct NewtonMatrix {
     jacobian: Vec<f64>,
     lu: Vec<f64>,
     pivots: Vec<usize>,
+    /// The largest absolute row sum of the loaded J, computed once per Jacobian.
+    jacobian_norm: f64,
     /// For a small dense M, M^-1 itself, row-major with rows padded to `SMALL_INVERSE` entries
     /// (zeros beyond n) so that the product has a fixed trip count the compiler unrolls.
     inverse: Vec<f64>,
@@ -209,7 +211,15 @@ impl NewtonMatrix {
         };
         let inverse =
             if matches!(layout, Layout::Dense) && n <= SMALL_INVERSE { vec![0.0; n * SMALL_INVERSE] } else { Vec::new() };
-        NewtonMatrix { n, layout, jacobian: vec![0.0; jac_len], lu: vec![0.0; lu_len], pivots: vec![0; n], inverse }
+        NewtonMatrix {
+            n,
+            layout,
+            jacobian: vec![0.0; jac_len],
+            jacobian_norm: 0.0,
+            lu: vec![0.0; lu_len],
+            pivots: vec![0; n],
+            inverse,
+        }
     }
 
     pub fn is_banded(&self) -> bool {
@@ -244,19 +254,21 @@ impl NewtonMatrix {
                 });
             }
         }
+        let row = match self.layout {
+            Layout::Dense => n,
+            Layout::Band { kl, ku, .. } => kl + ku + 1,
+        };
+        self.jacobian_norm = if row == 0 {
+            0.0
+        } else {
+            self.jacobian.chunks(row).map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
+        };
         finite
     }
 
     /// The largest absolute row sum of the loaded J: a bound on its spectral radius.
     pub fn jacobian_norm(&self) -> f64 {
-        let row = match self.layout {
-            Layout::Dense => self.n,
-            Layout::Band { kl, ku, .. } => kl + ku + 1,
-        };
-        if row == 0 {
-            return 0.0;
-        }
-        self.jacobian.chunks(row).map(|r| r.iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max)
+        self.jacobian_norm
     }
 
     /// Forms and factors `M = I - hgamma J`.
