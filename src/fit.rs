@@ -47,12 +47,23 @@ pub struct FitRun {
     /// Weighted residuals at the estimate, in the order of `objective::slots`.
     pub residuals: Vec<f64>,
     pub slots: Vec<objective::Slot>,
-    /// Integrator work of the whole fit (every start, every evaluation).
+    /// Integrator work of the whole fit (every start, every evaluation, the warm-up's included).
     pub work: Stats,
+    /// The warm-up phase's tolerance and integrator work, when the starts had one.
+    pub warm_up: Option<WarmUp>,
     pub gradient: GradientKind,
     pub starts: usize,
     pub seed: u64,
     pub wall_s: f64,
+}
+
+/// The warm-up phase of the starts (see `estimate`): LM on residuals integrated at a looser
+/// tolerance before the full-accuracy phase.
+#[derive(Debug, Clone, Copy)]
+pub struct WarmUp {
+    pub rtol: f64,
+    pub atol: f64,
+    pub work: Stats,
 }
 
 /// Fits `problem`; `progress` is called with the number of finished starts.
@@ -95,8 +106,9 @@ pub fn fit(problem: &Problem, overrides: Overrides, progress: &(dyn Fn(usize) + 
             objective::observes_only_slow_states(exp, &p, &x0, a.h_accuracy)
         })
         .collect();
-    let residual_model =
-        ProblemResiduals::new(problem, methods.clone(), differentiation).interpolating_stiff(interpolate_stiff);
+    let residual_model = ProblemResiduals::new(problem, methods.clone(), differentiation)
+        .interpolating_stiff(interpolate_stiff)
+        .with_warm_up();
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
     let seed = overrides.seed.unwrap_or(problem.fit.seed);
     let config = configuration(problem, &residual_model, starts, seed);
@@ -112,6 +124,10 @@ pub fn fit(problem: &Problem, overrides: Overrides, progress: &(dyn Fn(usize) + 
         residuals,
         slots: residual_model.slots().to_vec(),
         work: residual_model.work(),
+        warm_up: residual_model
+            .warm_up_options()
+            .filter(|_| config.warm_up)
+            .map(|o| WarmUp { rtol: o.rtol, atol: o.atol, work: residual_model.warm_up_work() }),
         gradient,
         starts,
         seed,
@@ -148,6 +164,7 @@ fn configuration(problem: &Problem, residuals: &ProblemResiduals, starts: usize,
     config.starts = starts;
     config.seed = seed;
     config.max_iter = problem.fit.max_iter;
+    config.warm_up = problem.fit.warm_up;
     config
 }
 

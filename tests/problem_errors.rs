@@ -362,6 +362,7 @@ fn fit_settings_out_of_range() {
     fails_toml(&format!("{BASE}\n[fit]\nhuber_delta = -1.0\n"), &["fit.huber_delta", "positive"]);
     fails_toml(&format!("{BASE}\n[fit]\nseed = -1\n"), &["fit.seed"]);
     fails_toml(&format!("{BASE}\n[fit]\ngradient = \"backward\"\n"), &["line 21", "\"backward\"", "\"adjoint\""]);
+    fails_toml(&format!("{BASE}\n[fit]\nwarm_up = \"yes\"\n"), &["line 21", "expected a boolean"]);
 }
 
 #[test]
@@ -424,6 +425,7 @@ fn defaults_are_filled_in() {
     assert_eq!(p.fit.loss, Loss::L2);
     assert_eq!(p.fit.gradient, GradientKind::Forward);
     assert_eq!((p.fit.huber_delta, p.fit.starts, p.fit.seed, p.fit.max_iter), (1.345, 10, 1, 200));
+    assert!(p.fit.warm_up, "the warm-up phase is on unless switched off");
     assert_eq!(
         (DEFAULT_HUBER_DELTA, DEFAULT_STARTS, DEFAULT_SEED, DEFAULT_MAX_ITER),
         (p.fit.huber_delta, p.fit.starts, p.fit.seed, p.fit.max_iter)
@@ -617,6 +619,7 @@ gradient = "adjoint"
 starts = 4
 seed = 7
 max_iter = 50
+warm_up = false
 
 [expect]
 R = { value = 1000.0, rtol = 1e-2 }
@@ -632,7 +635,7 @@ R = { value = 1000.0, rtol = 1e-2 }
     assert_eq!(p.solver.integrator, IntegratorChoice::Method(ident::ode::Method::Esdirk5));
     assert_eq!((p.solver.rtol, p.solver.atol), (1e-6, 1e-9));
     assert_eq!((p.fit.loss, p.fit.huber_delta, p.fit.gradient), (Loss::Huber, 2.0, GradientKind::Adjoint));
-    assert_eq!((p.fit.starts, p.fit.seed, p.fit.max_iter), (4, 7, 50));
+    assert_eq!((p.fit.starts, p.fit.seed, p.fit.max_iter, p.fit.warm_up), (4, 7, 50, false));
     let names: Vec<&str> = p.expect.iter().map(|x| x.name.as_str()).collect();
     assert_eq!(names, vec!["R", "sigma.Vc"]);
     assert_eq!((p.expect[1].rtol, p.expect[1].atol), (None, Some(1e-3)));

@@ -15,6 +15,17 @@
 //! alternates with the closed-form scale update (Gaussian sigma^2 = sum e^2/n_g, Laplace
 //! b = sum |e|/n_g) until the scales stop moving, which is the joint optimum of -2 ln L (block
 //! coordinate descent; each block step is an exact minimisation, so -2 ln L never increases).
+//!
+//! Warm-up: a model may offer a cheaper, less accurate twin of itself
+//! ([`ResidualModel::warm_up`]; for ODE residuals, integration at a looser tolerance). Each start
+//! then runs in two phases: LM on the twin with loose stopping tolerances ([`WARM_UP_TOLERANCES`])
+//! takes the iterate from the start into the neighbourhood of a minimum, where the accuracy of
+//! the full model is first needed; LM on the full model continues from there with the normal
+//! tolerances, so everything reported (the minimum, its residuals, Jacobian and uncertainty) is
+//! at full accuracy. Far from a minimum a step's reduction of the objective dwarfs the twin's
+//! error, so the path is the same at a fraction of the cost (inexact Gauss-Newton, the adaptive
+//! accuracy of Bock's parameter-estimation codes). A start whose warm-up fails begins the full
+//! phase at its own start point.
 
 pub mod bounded_step;
 pub mod levenberg_marquardt;
@@ -45,6 +56,12 @@ pub trait ResidualModel: Sync {
     /// every residual evaluation brings its Jacobian along, and an accepted step needs none.
     fn jacobian_with_residuals(&self) -> bool {
         false
+    }
+
+    /// The same residuals evaluated more cheaply and less accurately, for the first iterations
+    /// of each start (see the module documentation); None when the model has no such twin.
+    fn warm_up(&self) -> Option<&dyn ResidualModel> {
+        None
     }
 }
 
@@ -87,6 +104,12 @@ pub struct NoiseGroups {
     pub estimate: Vec<bool>,
 }
 
+/// Stopping tolerances of the warm-up phase: it ends once an accepted step lowers the objective
+/// by less than 1e-4 of itself (or the step or gradient are as small), i.e. once the iterate is
+/// near a minimum where the full model's accuracy matters; the full phase then converges in a
+/// few iterations.
+pub const WARM_UP_TOLERANCES: Tolerances = Tolerances { gradient: 1e-6, step: 1e-4, objective: 1e-4 };
+
 /// Stopping tolerances of each local run (see `levenberg_marquardt`).
 #[derive(Debug, Clone, Copy)]
 pub struct Tolerances {
@@ -116,9 +139,11 @@ pub struct EstimationConfig {
     pub starts: usize,
     pub seed: u64,
     pub design: Design,
-    /// Iteration budget of each start (all alternation rounds together).
+    /// Iteration budget of each phase of a start (all alternation rounds together).
     pub max_iter: usize,
     pub tolerances: Tolerances,
+    /// Whether starts begin on the model's warm-up twin, when it has one.
+    pub warm_up: bool,
 }
 
 impl EstimationConfig {
@@ -135,6 +160,7 @@ impl EstimationConfig {
             design: Design::Sobol,
             max_iter: 200,
             tolerances: Tolerances::default(),
+            warm_up: true,
         }
     }
 }
@@ -189,9 +215,11 @@ pub struct LocalFit {
     pub jacobian: DMatrix<f64>,
     /// Estimated noise scale of each group (1.0 for groups with fixed sigma).
     pub noise_scales: Vec<f64>,
+    /// Both phases together; `warm_up` is the part on the warm-up twin.
     pub iterations: u64,
     pub residual_evaluations: u64,
     pub jacobian_evaluations: u64,
+    pub warm_up: Counters,
     pub termination: String,
     pub converged: bool,
 }
@@ -256,6 +284,14 @@ pub struct Counters {
     pub jacobian_evaluations: u64,
 }
 
+impl std::ops::AddAssign for Counters {
+    fn add_assign(&mut self, o: Counters) {
+        self.iterations += o.iterations;
+        self.residual_evaluations += o.residual_evaluations;
+        self.jacobian_evaluations += o.jacobian_evaluations;
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Estimate {
     pub best: LocalFit,
@@ -265,7 +301,10 @@ pub struct Estimate {
     pub noise: Vec<NoiseEstimate>,
     pub constraints: Vec<ConstraintValue>,
     pub goodness: Goodness,
+    /// Every start, both phases.
     pub counters: Counters,
+    /// The part of `counters` spent on the warm-up twin.
+    pub warm_up_counters: Counters,
 }
 
 /// Starts within this relative distance (max(1, |best|)) of the best objective count as reaching
@@ -340,7 +379,7 @@ pub fn estimate(
                 start: scale::to_natural(&scales, &start_theta),
                 outcome: projected
                     .map_err(|e| e.to_string())
-                    .and_then(|t| local_fit(model, config, &feasible, t)),
+                    .and_then(|t| run_start(model, config, &feasible, t)),
             }
         },
         progress,
@@ -373,11 +412,14 @@ pub fn estimate(
         best_index,
         final_values,
     };
-    let mut counters = Counters::default();
+    let (mut counters, mut warm_up_counters) = (Counters::default(), Counters::default());
     for f in fits() {
-        counters.iterations += f.iterations;
-        counters.residual_evaluations += f.residual_evaluations;
-        counters.jacobian_evaluations += f.jacobian_evaluations;
+        counters += Counters {
+            iterations: f.iterations,
+            residual_evaluations: f.residual_evaluations,
+            jacobian_evaluations: f.jacobian_evaluations,
+        };
+        warm_up_counters += f.warm_up;
     }
     let names: Vec<String> = config.parameters.iter().map(|q| q.name.clone()).collect();
     let info = uncertainty::ParameterInfo {
@@ -416,6 +458,7 @@ pub fn estimate(
         constraints,
         goodness,
         counters,
+        warm_up_counters,
     })
 }
 
@@ -610,7 +653,40 @@ impl Jacobian for WeightedResiduals<'_> {
     }
 }
 
-/// One start: LM on theta, alternating with the noise-scale update when any scale is estimated.
+/// One start: the warm-up phase on the model's twin when there is one, then the full phase from
+/// where the warm-up ended (see the module documentation).
+fn run_start(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    feasible: &FeasibleSet,
+    theta0: DVector<f64>,
+) -> Result<LocalFit, String> {
+    let twin = model.warm_up().filter(|_| config.warm_up);
+    let Some(twin) = twin else {
+        return local_fit(model, config, feasible, theta0);
+    };
+    let warm_config = EstimationConfig { tolerances: WARM_UP_TOLERANCES, ..config.clone() };
+    // A failed warm-up (its first evaluation failed, say) is not the start's failure: the full
+    // phase then begins at the start point. Its few evaluations are not in the LM counters (the
+    // integrator's counters have them).
+    let (start, spent) = match local_fit(twin, &warm_config, feasible, theta0.clone()) {
+        Ok(w) => (DVector::from_vec(w.theta), Counters {
+            iterations: w.iterations,
+            residual_evaluations: w.residual_evaluations,
+            jacobian_evaluations: w.jacobian_evaluations,
+        }),
+        Err(_) => (theta0, Counters::default()),
+    };
+    let mut fit = local_fit(model, config, feasible, start)?;
+    fit.iterations += spent.iterations;
+    fit.residual_evaluations += spent.residual_evaluations;
+    fit.jacobian_evaluations += spent.jacobian_evaluations;
+    fit.warm_up = spent;
+    Ok(fit)
+}
+
+/// One phase of a start: LM on theta, alternating with the noise-scale update when any scale
+/// is estimated.
 fn local_fit(
     model: &dyn ResidualModel,
     config: &EstimationConfig,
@@ -789,6 +865,7 @@ fn finish(
         iterations: counters.iterations,
         residual_evaluations: counters.residual_evaluations,
         jacobian_evaluations: counters.jacobian_evaluations,
+        warm_up: Counters::default(),
         termination,
         converged,
     }
@@ -1021,6 +1098,110 @@ mod tests {
             (fit.goodness.bic - fit.goodness.minus_two_log_likelihood - 2.0 * 51f64.ln()).abs()
                 < 1e-9
         );
+    }
+
+    /// A residual model with a warm-up twin.
+    struct WithTwin {
+        full: Analytic,
+        twin: Analytic,
+    }
+
+    impl ResidualModel for WithTwin {
+        fn n_params(&self) -> usize {
+            self.full.np
+        }
+        fn n_residuals(&self) -> usize {
+            self.full.nr
+        }
+        fn evaluate(&self, p: &[f64], jacobian: bool) -> Result<Evaluation, EvaluationError> {
+            self.full.evaluate(p, jacobian)
+        }
+        fn warm_up(&self) -> Option<&dyn ResidualModel> {
+            Some(&self.twin)
+        }
+    }
+
+    /// The decay model's twin computes the curve with k off by a relative `bias`, as an
+    /// integration at a loose tolerance would be off: a smooth error that moves its minimum.
+    fn biased_decay(t: Vec<f64>, y: Vec<f64>, s: f64, bias: f64) -> Analytic {
+        let inner = decay_model(t, y, s, f64::INFINITY);
+        Analytic::new(2, inner.nr, Box::new(move |p: &[f64]| {
+            let (r, mut j) = (inner.f)(&[p[0], p[1] * (1.0 + bias)])?;
+            j.column_mut(1).scale_mut(1.0 + bias);
+            Ok((r, j))
+        }))
+    }
+
+    #[test]
+    fn warm_up_phase_ends_at_the_full_models_minimum_with_fewer_full_iterations() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        let n = t.len();
+        let config = decay_config(n);
+        let plain = estimate(&decay_model(t.clone(), y.clone(), 0.02, f64::INFINITY), &config, &quiet).unwrap();
+        assert_eq!(plain.warm_up_counters.iterations, 0);
+
+        // The twin's k is 1e-2 off: its own minimum lies about 1e-2 of k away, more than a
+        // standard error of k (0.8% here), a visible shift were it reported.
+        let bias = 1e-2;
+        let twin_alone = estimate(&biased_decay(t.clone(), y.clone(), 0.02, bias), &config, &quiet).unwrap();
+        let model = WithTwin {
+            full: decay_model(t.clone(), y.clone(), 0.02, f64::INFINITY),
+            twin: biased_decay(t.clone(), y.clone(), 0.02, bias),
+        };
+        let warm = estimate(&model, &config, &quiet).unwrap();
+        let se_k = warm.uncertainty.parameters[1].std_error;
+        // Both runs stop at a relative objective change of 1e-10 of the same minimum: they agree
+        // to far below a standard error, while the twin's minimum is a bias-sized distance off.
+        for i in 0..2 {
+            let se = warm.uncertainty.parameters[i].std_error;
+            assert!((warm.best.p[i] - plain.best.p[i]).abs() <= 1e-4 * se, "p{i}: {} vs {}", warm.best.p[i], plain.best.p[i]);
+        }
+        let twin_shift = (twin_alone.best.p[1] - plain.best.p[1]).abs();
+        assert!(
+            twin_shift > se_k && twin_shift > 1e3 * (warm.best.p[1] - plain.best.p[1]).abs(),
+            "twin shift {twin_shift}, SE {se_k}, warm - plain {}",
+            warm.best.p[1] - plain.best.p[1]
+        );
+        assert_eq!(warm.best.objective, {
+            let r = model.full.evaluate(&warm.best.p, false).unwrap().residuals;
+            r.norm_squared()
+        });
+
+        // The warm-up did the travelling; the full model took fewer iterations than alone.
+        let w = warm.warm_up_counters;
+        assert!(w.iterations >= 3, "{w:?}");
+        let full_iterations = warm.counters.iterations - w.iterations;
+        assert!(full_iterations < plain.counters.iterations, "{full_iterations} vs {}", plain.counters.iterations);
+        // The twin saw the start point first; the full model first saw where the warm-up ended.
+        let start = model.twin.visited.lock().unwrap()[0].clone();
+        assert_eq!(start, vec![1.0, 1.0]);
+        assert_ne!(model.full.visited.lock().unwrap()[0], start);
+
+        // Switched off in the configuration, the twin is never asked.
+        let off = WithTwin {
+            full: decay_model(t.clone(), y.clone(), 0.02, f64::INFINITY),
+            twin: biased_decay(t.clone(), y.clone(), 0.02, bias),
+        };
+        let no_warm = estimate(&off, &EstimationConfig { warm_up: false, ..config.clone() }, &quiet).unwrap();
+        assert!(off.twin.visited.lock().unwrap().is_empty());
+        assert_eq!(no_warm.best.p, plain.best.p);
+    }
+
+    #[test]
+    fn a_failing_warm_up_twin_does_not_fail_the_start() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        let config = decay_config(t.len());
+        let plain = estimate(&decay_model(t.clone(), y.clone(), 0.02, f64::INFINITY), &config, &quiet).unwrap();
+        // k_fail below every k: each twin evaluation fails, from the first one on.
+        let model = WithTwin {
+            full: decay_model(t.clone(), y.clone(), 0.02, f64::INFINITY),
+            twin: decay_model(t.clone(), y, 0.02, 0.0),
+        };
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        assert!(!model.twin.visited.lock().unwrap().is_empty());
+        assert_eq!(fit.best.p, plain.best.p);
+        assert_eq!(fit.warm_up_counters.iterations, 0);
+        assert!(fit.best.converged);
     }
 
     #[test]

@@ -215,7 +215,17 @@ pub struct ProblemResiduals<'a> {
     /// [`observes_only_slow_states`]).
     interpolate_stiff: Vec<bool>,
     work: std::sync::Mutex<Stats>,
+    /// The same residuals at the looser warm-up tolerance (see [`ProblemResiduals::with_warm_up`]).
+    warm_up: Option<Box<ProblemResiduals<'a>>>,
 }
+
+/// The warm-up twin integrates at `WARM_UP_FACTOR` times the problem's rtol and atol, but no
+/// looser than rtol `WARM_UP_RTOL`. For the shipped problems (rtol 1e-8) that is rtol 1e-5: the
+/// global error is then a small fraction of a noise sigma on every shipped dataset (ex4: about
+/// 1e-7 of omega2's peak against sigma = 2e-2 of it), so the warm-up heads for the same minimum
+/// with about a fifth of the integrator steps.
+const WARM_UP_FACTOR: f64 = 1e3;
+const WARM_UP_RTOL: f64 = 1e-5;
 
 impl<'a> ProblemResiduals<'a> {
     /// `methods`: the integrator of each experiment.
@@ -229,7 +239,36 @@ impl<'a> ProblemResiduals<'a> {
             differentiation,
             interpolate_stiff: vec![false; problem.experiments.len()],
             work: std::sync::Mutex::new(Stats::default()),
+            warm_up: None,
         }
+    }
+
+    /// Gives the residuals a warm-up twin for the estimator (`ResidualModel::warm_up`): the same
+    /// experiments, integrators and interpolation flags at a looser tolerance. None is added
+    /// when the problem's own tolerance is already as loose.
+    pub fn with_warm_up(mut self) -> Self {
+        let rtol = (WARM_UP_FACTOR * self.options.rtol).min(WARM_UP_RTOL);
+        if rtol > self.options.rtol {
+            let factor = rtol / self.options.rtol;
+            let options = SolverOptions { rtol, atol: self.options.atol * factor, ..self.options };
+            self.warm_up = Some(Box::new(ProblemResiduals {
+                problem: self.problem,
+                layout: self.layout.clone(),
+                methods: self.methods.clone(),
+                options,
+                slots: self.slots.clone(),
+                differentiation: self.differentiation,
+                interpolate_stiff: self.interpolate_stiff.clone(),
+                work: std::sync::Mutex::new(Stats::default()),
+                warm_up: None,
+            }));
+        }
+        self
+    }
+
+    /// The solver options of the warm-up twin, if there is one.
+    pub fn warm_up_options(&self) -> Option<SolverOptions> {
+        self.warm_up.as_ref().map(|w| w.options)
     }
 
     /// Lets the experiments flagged true interpolate their stiff states.
@@ -252,8 +291,18 @@ impl<'a> ProblemResiduals<'a> {
     }
 
     /// Integrator work of every evaluation so far.
+    /// Integrator work of every evaluation so far, the warm-up twin's included.
     pub fn work(&self) -> Stats {
-        *self.work.lock().unwrap_or_else(|e| e.into_inner())
+        let mut total = *self.work.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(twin) = &self.warm_up {
+            total += twin.work();
+        }
+        total
+    }
+
+    /// The part of [`ProblemResiduals::work`] done by the warm-up twin.
+    pub fn warm_up_work(&self) -> Stats {
+        self.warm_up.as_ref().map_or_else(Stats::default, |w| w.work())
     }
 
     fn observable(&self, s: &Slot) -> &crate::problem::Observable {
@@ -306,6 +355,10 @@ impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
 
     fn jacobian_with_residuals(&self) -> bool {
         self.differentiation == Differentiation::Forward
+    }
+
+    fn warm_up(&self) -> Option<&dyn crate::estimate::ResidualModel> {
+        self.warm_up.as_deref().map(|w| w as &dyn crate::estimate::ResidualModel)
     }
 
     fn evaluate(&self, theta: &[f64], jacobian: bool) -> Result<crate::estimate::Evaluation, crate::estimate::EvaluationError> {

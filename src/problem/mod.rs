@@ -235,6 +235,9 @@ pub struct FitSettings {
     pub starts: usize,
     pub seed: u64,
     pub max_iter: usize,
+    /// Whether each start begins with LM on residuals integrated at a looser tolerance
+    /// (`estimate`'s warm-up phase); default true.
+    pub warm_up: bool,
 }
 
 /// A regression target of `ident check`: an estimated parameter or `sigma.<output>`.
@@ -803,6 +806,7 @@ impl Loader<'_> {
             starts,
             seed,
             max_iter,
+            warm_up: raw.warm_up.unwrap_or(true),
         })
     }
 

@@ -112,6 +112,7 @@ pub struct RawFit {
     pub starts: Option<i64>,
     pub seed: Option<i64>,
     pub max_iter: Option<i64>,
+    pub warm_up: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]

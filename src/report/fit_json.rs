@@ -35,7 +35,7 @@ struct FitJson<'a> {
     condition_number: Option<f64>,
     covariance_note: &'a str,
     warnings: &'a [String],
-    counters: Counters,
+    counters: Counters<'a>,
     experiments: Vec<Experiment<'a>>,
 }
 
@@ -149,10 +149,13 @@ struct Constraint<'a> {
 }
 
 #[derive(Serialize)]
-struct Counters {
+struct Counters<'a> {
     lm_iterations: usize,
     residual_evals: usize,
     jacobian_evals: usize,
+    /// The warm-up phase's share of the counters above and of the integrator's steps; null
+    /// when the starts had none.
+    warm_up: Option<&'a super::WarmUpCounters>,
 }
 
 #[derive(Serialize)]
@@ -262,6 +265,7 @@ pub fn render(s: &FitSummary) -> Result<String, ReportError> {
             lm_iterations: s.counters.lm_iterations,
             residual_evals: s.counters.residual_evals,
             jacobian_evals: s.counters.jacobian_evals,
+            warm_up: s.counters.warm_up.as_ref(),
         },
         experiments: s
             .experiments

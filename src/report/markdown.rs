@@ -435,7 +435,20 @@ fn counters(out: &mut String, s: &FitSummary) -> fmt::Result {
             vec!["LU factorisations".into(), i.factorizations.to_string()],
             vec!["wall time".into(), format!("{} s", sig(c.wall_s, 3))],
         ],
-    )
+    )?;
+    if let Some(w) = &c.warm_up {
+        writeln!(
+            out,
+            "\nOf these, the warm-up phase (each start's first iterations, integrated at rtol {}, atol {}) \
+             took {} iterations, {} residual evaluations and {} integrator steps.",
+            sig(w.rtol, 2),
+            sig(w.atol, 2),
+            w.lm_iterations,
+            w.residual_evals,
+            w.steps
+        )?;
+    }
+    Ok(())
 }
 
 fn reproduce(out: &mut String, s: &FitSummary) -> fmt::Result {

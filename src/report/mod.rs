@@ -255,6 +255,20 @@ pub struct Counters {
     pub jacobian_evals: usize,
     /// Wall time of the whole fit, seconds.
     pub wall_s: f64,
+    /// The part spent in the warm-up phase, when there was one.
+    pub warm_up: Option<WarmUpCounters>,
+}
+
+/// The warm-up phase's tolerance and work (part of the totals in [`Counters`] and
+/// [`IntegratorRow`]).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct WarmUpCounters {
+    pub rtol: f64,
+    pub atol: f64,
+    pub lm_iterations: usize,
+    pub residual_evals: usize,
+    pub jacobian_evals: usize,
+    pub steps: usize,
 }
 
 impl FitSummary {
@@ -497,7 +511,13 @@ pub(crate) mod tests {
                 rejected_steps: 12,
                 factorizations: 0,
             },
-            counters: Counters { lm_iterations: 23, residual_evals: 60, jacobian_evals: 24, wall_s: 0.42 },
+            counters: Counters {
+                lm_iterations: 23,
+                residual_evals: 60,
+                jacobian_evals: 24,
+                wall_s: 0.42,
+                warm_up: Some(WarmUpCounters { rtol: 1e-5, atol: 1e-7, lm_iterations: 15, residual_evals: 40, jacobian_evals: 16, steps: 900 }),
+            },
             gradient: "forward".into(),
         }
     }

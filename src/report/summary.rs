@@ -5,7 +5,7 @@ use crate::model::Quantity;
 use crate::problem::{self, Problem, Sigma, Target};
 
 use super::{
-    ConstraintRow, Counters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
+    ConstraintRow, Counters, WarmUpCounters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
     ObservableFit, ParameterRow, Scale, StiffnessRow,
 };
 
@@ -211,6 +211,14 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
             residual_evals: est.counters.residual_evaluations as usize,
             jacobian_evals: est.counters.jacobian_evaluations as usize,
             wall_s: run.wall_s,
+            warm_up: run.warm_up.map(|w| WarmUpCounters {
+                rtol: w.rtol,
+                atol: w.atol,
+                lm_iterations: est.warm_up_counters.iterations as usize,
+                residual_evals: est.warm_up_counters.residual_evaluations as usize,
+                jacobian_evals: est.warm_up_counters.jacobian_evaluations as usize,
+                steps: w.work.steps,
+            }),
         },
         gradient: run.gradient.name().to_string(),
     }
