@@ -172,12 +172,9 @@ pub struct Stepper {
     pub theta_max: f64,
 }
 
-/// RMS of `v_i w_i`.
-fn scaled_rms(v: &[f64], weight: &[f64]) -> f64 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    (v.iter().zip(weight).map(|(x, w)| (x * w) * (x * w)).sum::<f64>() / v.len() as f64).sqrt()
+/// Sum of `(v_i w_i)^2`.
+fn scaled_sum_of_squares(v: &[f64], weight: &[f64]) -> f64 {
+    v.iter().zip(weight).map(|(x, w)| (x * w) * (x * w)).sum::<f64>()
 }
 
 impl Stepper {
@@ -252,8 +249,13 @@ impl Stepper {
         iterations: &mut usize,
         mut eval: impl FnMut(&[f64], &mut [f64]) -> bool,
     ) -> Result<f64, Attempt> {
+        // The norms are kept squared, as sums of squares over the block: the usual exit (the
+        // first iteration, eta carried) then compares eta^2 sum with kappa^2 len and needs
+        // neither the square root nor the division of an RMS, whose latencies a step would
+        // otherwise wait out some twenty times.
         let mut eta = eta_start;
-        let mut dyn_old = 0.0;
+        let mut sum_old = 0.0;
+        let kappa_sq_len = kappa * kappa * delta.len() as f64;
         for it in 0..MAX_NEWTON {
             if !eval(u, g) {
                 return Err(Attempt::NonFinite);
@@ -263,12 +265,13 @@ impl Stepper {
             }
             newton.solve(delta);
             *iterations += 1;
-            let dyno = scaled_rms(delta, scale);
-            if !dyno.is_finite() {
+            let sum = scaled_sum_of_squares(delta, scale);
+            if !sum.is_finite() {
                 return Err(Attempt::NonFinite);
             }
             if it > 0 {
-                let theta = dyno / dyn_old;
+                let dyno = (sum / delta.len() as f64).sqrt();
+                let theta = (sum / sum_old).sqrt();
                 *theta_max = theta_max.max(theta);
                 // Divergence, or a rate too slow to reach kappa within the iterations left
                 // (HNW II, IV.8, eq. (8.13)).
@@ -280,10 +283,12 @@ impl Stepper {
             for (ui, di) in u.iter_mut().zip(delta.iter()) {
                 *ui += di;
             }
-            if eta * dyno <= kappa {
+            // eta ||dZ|| <= kappa, squared.
+            if eta * eta * sum <= kappa_sq_len {
                 return Ok(eta);
             }
-            dyn_old = dyno.max(f64::EPSILON);
+            // The RMS floored at EPSILON, as a sum of squares.
+            sum_old = sum.max(f64::EPSILON * f64::EPSILON * delta.len() as f64);
         }
         Err(Attempt::Diverged)
     }
@@ -294,6 +299,8 @@ impl Stepper {
     pub fn attempt(&mut self, sys: &mut AugmentedSystem, t: f64, t_new: f64, h: f64, y: &[f64]) -> Attempt {
         let (n, len) = (self.n, self.len);
         let hg = h * self.tab.gamma;
+        // K_i = (Z_i - base_i) / (h gamma), a product per component instead of a division.
+        let inv_hg = 1.0 / hg;
         self.theta_max = 0.0;
         // Hairer's faccon: the carried rate estimate grows (x -> x^0.8) once a step, as in
         // RADAU5, not once a stage: grown at every one of the six stages, a converged estimate
@@ -301,9 +308,13 @@ impl Stepper {
         self.eta_old = self.eta_old.max(f64::EPSILON).powf(0.8);
         for i in 1..STAGES {
             let ti = if i == STAGES - 1 { t_new } else { t + self.tab.c[i] * h };
-            // base_i = y + h sum_{j<i} a_ij K_j, for the states and every direction.
-            self.base.copy_from_slice(y);
-            for j in 0..i {
+            // base_i = y + h sum_{j<i} a_ij K_j, for the states and every direction (the j = 0
+            // term written with y, saving a copy).
+            let a0 = h * self.tab.a[i][0];
+            for ((bv, &yv), &kv) in self.base.iter_mut().zip(y).zip(&self.k[..len]) {
+                *bv = yv + a0 * kv;
+            }
+            for j in 1..i {
                 let a = h * self.tab.a[i][j];
                 for (bv, kv) in self.base.iter_mut().zip(&self.k[j * len..(j + 1) * len]) {
                     *bv += a * kv;
@@ -345,7 +356,7 @@ impl Stepper {
             // K_i from the stage equation, not from f(Z_i): a Newton error in a stiff component
             // would be amplified by f (HNW II, IV.8, remark after (8.16)).
             for ((kv, &zv), &bv) in ki[..n].iter_mut().zip(&self.z).zip(&self.base[..n]) {
-                *kv = (zv - bv) / hg;
+                *kv = (zv - bv) * inv_hg;
             }
             if i == STAGES - 1 {
                 self.y_new[..n].copy_from_slice(&self.z);
@@ -376,7 +387,7 @@ impl Stepper {
                 let w = &self.predictor[block.clone()];
                 let ki = &mut self.k[i * len + block.start..i * len + block.end];
                 for ((kv, &wv), &bv) in ki.iter_mut().zip(w).zip(&self.base[block.clone()]) {
-                    *kv = (wv - bv) / hg;
+                    *kv = (wv - bv) * inv_hg;
                 }
                 if i == STAGES - 1 {
                     self.y_new[block].copy_from_slice(w);

@@ -177,8 +177,9 @@ pub struct NewtonMatrix {
     pivots: Vec<usize>,
     /// The largest absolute row sum of the loaded J, computed once per Jacobian.
     jacobian_norm: f64,
-    /// For a small dense M, M^-1 itself, row-major with rows padded to `SMALL_INVERSE` entries
-    /// (zeros beyond n) so that the product has a fixed trip count the compiler unrolls.
+    /// For a small dense M, M^-1 itself, column-major with columns padded to `SMALL_INVERSE`
+    /// entries (zeros beyond n): the product is then a sum of n scaled columns of fixed length,
+    /// independent lanes the compiler vectorises, with no horizontal sum per row.
     inverse: Vec<f64>,
 }
 
@@ -288,9 +289,7 @@ impl NewtonMatrix {
                     for j in 0..n {
                         column[..n].iter_mut().enumerate().for_each(|(i, c)| *c = if i == j { 1.0 } else { 0.0 });
                         dense_lu_solve(&self.lu, n, &self.pivots, &mut column[..n]);
-                        for i in 0..n {
-                            self.inverse[i * SMALL_INVERSE + j] = column[i];
-                        }
+                        self.inverse[j * SMALL_INVERSE..(j + 1) * SMALL_INVERSE].copy_from_slice(&column);
                     }
                 }
                 Ok(())
@@ -315,11 +314,13 @@ impl NewtonMatrix {
             Layout::Dense if !self.inverse.is_empty() => {
                 let n = self.n;
                 let mut x = [0.0; SMALL_INVERSE];
-                x[..n].copy_from_slice(&b[..n]);
-                let (rows, _) = self.inverse.as_chunks::<SMALL_INVERSE>();
-                for (bi, row) in b[..n].iter_mut().zip(rows) {
-                    *bi = (0..SMALL_INVERSE).map(|j| row[j] * x[j]).sum();
+                let (columns, _) = self.inverse.as_chunks::<SMALL_INVERSE>();
+                for (&bj, column) in b[..n].iter().zip(columns) {
+                    for (xi, ci) in x.iter_mut().zip(column) {
+                        *xi += ci * bj;
+                    }
                 }
+                b[..n].copy_from_slice(&x[..n]);
             }
             Layout::Dense => dense_lu_solve(&self.lu, self.n, &self.pivots, b),
             Layout::Band { lu_shape, .. } => band_lu_solve(&self.lu, lu_shape, &self.pivots, b),
