@@ -163,13 +163,15 @@ pub struct Stepper {
     predictor: Vec<f64>,
     /// Weights 1 / (atol + rtol |y0|) of the Newton norm.
     scale: Vec<f64>,
-    z: Vec<f64>,
     f: Vec<f64>,
     delta: Vec<f64>,
     /// Rate estimate carried from stage to stage, grown once a step (Hairer's `faccon`).
     eta_old: f64,
     /// Largest contraction rate seen in the current step.
     pub theta_max: f64,
+    /// The last quintic Hermite inverse and its step ratio r: while M is reused, h and hence r
+    /// repeat from step to step.
+    quintic: Option<([[f64; 4]; 4], f64)>,
 }
 
 /// Sum of `(v_i w_i)^2`.
@@ -203,11 +205,11 @@ impl Stepper {
             f_prev: vec![0.0; len],
             predictor: vec![0.0; len],
             scale: vec![0.0; len],
-            z: vec![0.0; n],
             f: vec![0.0; n],
             delta: vec![0.0; n],
             eta_old: 1.0,
             theta_max: 0.0,
+            quintic: None,
         }
     }
 
@@ -328,8 +330,8 @@ impl Stepper {
                 self.predictor.copy_from_slice(y);
             }
 
-            // The states.
-            self.z.copy_from_slice(&self.predictor[..n]);
+            // The states, iterated in place from their predictor: Z_i = predictor[..n].
+            let (z, sensitivities) = self.predictor.split_at_mut(n);
             let eta_start = self.eta_old.max(f64::EPSILON);
             let mut iterations = 0;
             let result = Self::iterate(
@@ -339,7 +341,7 @@ impl Stepper {
                 hg,
                 &self.base[..n],
                 &self.scale[..n],
-                &mut self.z,
+                z,
                 &mut self.f,
                 &mut self.delta,
                 &mut self.theta_max,
@@ -355,18 +357,19 @@ impl Stepper {
             let ki = &mut self.k[i * len..(i + 1) * len];
             // K_i from the stage equation, not from f(Z_i): a Newton error in a stiff component
             // would be amplified by f (HNW II, IV.8, remark after (8.16)).
-            for ((kv, &zv), &bv) in ki[..n].iter_mut().zip(&self.z).zip(&self.base[..n]) {
+            for ((kv, &zv), &bv) in ki[..n].iter_mut().zip(z.iter()).zip(&self.base[..n]) {
                 *kv = (zv - bv) * inv_hg;
             }
             if i == STAGES - 1 {
-                self.y_new[..n].copy_from_slice(&self.z);
+                self.y_new[..n].copy_from_slice(z);
             }
 
             // The sensitivities of this stage, with the same M (staggered corrector).
             for j in 0..self.m {
                 let block = n * (1 + j)..n * (2 + j);
                 let mut iterations = 0;
-                let z = &self.z;
+                let z = &*z;
+                let w = &mut sensitivities[block.start - n..block.end - n];
                 let result = Self::iterate(
                     &self.newton,
                     self.kappa,
@@ -374,7 +377,7 @@ impl Stepper {
                     hg,
                     &self.base[block.clone()],
                     &self.scale[block.clone()],
-                    &mut self.predictor[block.clone()],
+                    w,
                     &mut self.f,
                     &mut self.delta,
                     &mut self.theta_max,
@@ -384,7 +387,7 @@ impl Stepper {
                 if let Err(e) = result {
                     return e;
                 }
-                let w = &self.predictor[block.clone()];
+                let w = &*w;
                 let ki = &mut self.k[i * len + block.start..i * len + block.end];
                 for ((kv, &wv), &bv) in ki.iter_mut().zip(w).zip(&self.base[block.clone()]) {
                     *kv = (wv - bv) * inv_hg;
@@ -432,7 +435,14 @@ impl Stepper {
         let quintic = match self.prev {
             Some((_, hp)) => {
                 let r = hp / h;
-                (0.2..=5.0).contains(&r).then(|| hermite_quintic_inverse(r))
+                match self.quintic {
+                    Some(cached) if cached.1 == r => Some(cached),
+                    _ if (0.2..=5.0).contains(&r) => {
+                        self.quintic = Some(hermite_quintic_inverse(r));
+                        self.quintic
+                    }
+                    _ => None,
+                }
             }
             None => None,
         };

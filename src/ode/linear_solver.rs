@@ -283,16 +283,11 @@ impl NewtonMatrix {
                 for i in 0..n {
                     self.lu[i * n + i] += 1.0;
                 }
-                dense_lu_factor(&mut self.lu, n, &mut self.pivots)?;
-                if !self.inverse.is_empty() {
-                    let mut column = [0.0; SMALL_INVERSE];
-                    for j in 0..n {
-                        column[..n].iter_mut().enumerate().for_each(|(i, c)| *c = if i == j { 1.0 } else { 0.0 });
-                        dense_lu_solve(&self.lu, n, &self.pivots, &mut column[..n]);
-                        self.inverse[j * SMALL_INVERSE..(j + 1) * SMALL_INVERSE].copy_from_slice(&column);
-                    }
+                if self.inverse.is_empty() {
+                    dense_lu_factor(&mut self.lu, n, &mut self.pivots)
+                } else {
+                    small_inverse(&self.lu, n, &mut self.inverse)
                 }
-                Ok(())
             }
             Layout::Band { kl, ku, lu_shape } => {
                 self.lu.iter_mut().for_each(|v| *v = 0.0);
@@ -320,12 +315,68 @@ impl NewtonMatrix {
                         *xi += ci * bj;
                     }
                 }
-                b[..n].copy_from_slice(&x[..n]);
+                // A fixed-length loop of conditional stores, not `copy_from_slice`: a copy of
+                // unknown length n becomes a call to memcpy, which at n = 5 costs more than the
+                // product itself.
+                let b = &mut b[..n];
+                for (i, &xi) in x.iter().enumerate() {
+                    if let Some(bi) = b.get_mut(i) {
+                        *bi = xi;
+                    }
+                }
             }
             Layout::Dense => dense_lu_solve(&self.lu, self.n, &self.pivots, b),
             Layout::Band { lu_shape, .. } => band_lu_solve(&self.lu, lu_shape, &self.pivots, b),
         }
     }
+}
+
+/// `M^-1` of a dense `n x n` matrix (row-major, n <= SMALL_INVERSE) by Gauss-Jordan elimination
+/// with partial pivoting on `[M | I]`, into `inverse` column-major with columns padded to
+/// `SMALL_INVERSE` (the layout `NewtonMatrix::solve` reads). The rows of `[M | I]` have a fixed
+/// length, so each elimination is a loop the compiler vectorises; for such small matrices that
+/// is cheaper than an LU followed by n solves. Partial pivoting makes it as stable as inverting
+/// through the LU factors (Higham, "Accuracy and Stability of Numerical Algorithms", 2nd ed.,
+/// section 14.4).
+fn small_inverse(m: &[f64], n: usize, inverse: &mut [f64]) -> Result<(), Singular> {
+    const W: usize = 2 * SMALL_INVERSE;
+    let mut a = [[0.0f64; W]; SMALL_INVERSE];
+    for (i, row) in a.iter_mut().enumerate().take(n) {
+        row[..n].copy_from_slice(&m[i * n..(i + 1) * n]);
+        row[SMALL_INVERSE + i] = 1.0;
+    }
+    for k in 0..n {
+        let mut p = k;
+        let mut largest = a[k][k].abs();
+        for (i, row) in a.iter().enumerate().take(n).skip(k + 1) {
+            if row[k].abs() > largest {
+                largest = row[k].abs();
+                p = i;
+            }
+        }
+        // `!(x > 0)` also catches NaN, as in `dense_lu_factor`.
+        if !(largest > 0.0) || !largest.is_finite() {
+            return Err(Singular);
+        }
+        a.swap(k, p);
+        let scale = 1.0 / a[k][k];
+        a[k].iter_mut().for_each(|v| *v *= scale);
+        let pivot = a[k];
+        for (i, row) in a.iter_mut().enumerate().take(n) {
+            let f = row[k];
+            if i != k && f != 0.0 {
+                for (v, pv) in row.iter_mut().zip(&pivot) {
+                    *v -= f * pv;
+                }
+            }
+        }
+    }
+    for j in 0..n {
+        for (i, row) in a.iter().enumerate().take(n) {
+            inverse[j * SMALL_INVERSE + i] = row[SMALL_INVERSE + j];
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -422,6 +473,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The Gauss-Jordan inverse against its definition, M X = I, for every size it serves, on
+    /// matrices with a weak diagonal (so that rows are interchanged) and on one whose first
+    /// pivot is exactly zero. Backward stability is the test, as for the band LU: the residual
+    /// of each column at roundoff relative to |M| |x| + 1.
+    #[test]
+    fn small_inverse_inverts_with_pivoting_and_reports_singular_matrices() {
+        let mut next = sequence(11);
+        let mut cases: Vec<(usize, Vec<f64>)> = (1..=SMALL_INVERSE)
+            .map(|n| (n, (0..n * n).map(|k| if k % (n + 1) == 0 { 0.1 * next() } else { next() }).collect()))
+            .collect();
+        cases.push((3, vec![0.0, 2.0, 1.0, 1.0, 1.0, 1.0, 4.0, -1.0, 3.0]));
+        for (n, m) in &cases {
+            let n = *n;
+            let mut inverse = vec![0.0; n * SMALL_INVERSE];
+            small_inverse(m, n, &mut inverse).unwrap();
+            for j in 0..n {
+                let x = &inverse[j * SMALL_INVERSE..j * SMALL_INVERSE + n];
+                let r = mat_vec(m, n, x);
+                for i in 0..n {
+                    let size: f64 = (0..n).map(|k| (m[i * n + k] * x[k]).abs()).sum::<f64>() + 1.0;
+                    let e = if i == j { 1.0 } else { 0.0 };
+                    assert!((r[i] - e).abs() <= 1e-13 * size, "n={n} column {j} row {i}: {}", r[i]);
+                }
+            }
+        }
+        let mut inverse = vec![0.0; 2 * SMALL_INVERSE];
+        assert_eq!(small_inverse(&[1.0, 2.0, 2.0, 4.0], 2, &mut inverse), Err(Singular));
+        assert_eq!(small_inverse(&[f64::NAN, 1.0, 1.0, 1.0], 2, &mut inverse), Err(Singular));
     }
 
     #[test]
