@@ -23,7 +23,8 @@ pub use catalogue::{build, describe, KINDS};
 
 use std::collections::BTreeMap;
 
-use num_dual::{Dual64, DualNum};
+use nalgebra::{Const, SVector, U1};
+use num_dual::{Derivative, Dual64, DualNum, DualSVec64};
 
 /// Errors in building a model from a kind, options and constants.
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
@@ -162,6 +163,21 @@ pub trait Model: Send + Sync {
     /// The directional derivative `df = f_x vx + f_p vp` at (t, x, p), exact; also writes f.
     fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]);
 
+    /// The products `df_j = f_x vx_j + f_p vp_j` of several directions at (t, x, p), exact, and
+    /// f: `vx` and `df` hold the directions' blocks of n_states one after another, `vp` their
+    /// blocks of n_parameters. The integrators' sensitivity stages need every direction at the
+    /// same point; the default makes one `rhs_jvp` per direction, built-in models share one
+    /// evaluation between two directions.
+    fn rhs_jvp_many(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+        let (n, np) = (x.len(), p.len());
+        if n == 0 {
+            return;
+        }
+        for (j, (vxj, dfj)) in vx.chunks_exact(n).zip(df.chunks_exact_mut(n)).enumerate() {
+            self.rhs_jvp(t, x, p, vxj, &vp[j * np..(j + 1) * np], f, dfj);
+        }
+    }
+
     /// The state Jacobian f_x: calls `set(row, col, value)` for every entry inside
     /// [`Model::sparsity`] (entries outside it are zero).
     fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64));
@@ -270,6 +286,40 @@ fn with_duals<R>(
     })
 }
 
+/// Dual numbers carrying two directions at once.
+type Dual2 = DualSVec64<2>;
+
+/// f and `df_j = f_x vx_j + f_p vp_j` for two directions (blocks of n in `vx`, `df`; of np in
+/// `vp`) from one evaluation of `e.rhs` over [`Dual2`].
+fn rhs_jvp_pair<E: Equations>(e: &E, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+    let (n, np) = (x.len(), p.len());
+    let seed = |v: f64, a: f64, b: f64| Dual2::new(v, Derivative::some(SVector::from([a, b])));
+    let mut run = |xd: &mut [Dual2], pd: &mut [Dual2], out: &mut [Dual2]| {
+        for (k, d) in xd.iter_mut().enumerate() {
+            *d = seed(x[k], vx[k], vx[n + k]);
+        }
+        for (k, d) in pd.iter_mut().enumerate() {
+            *d = seed(p[k], vp[k], vp[np + k]);
+        }
+        e.rhs(t, xd, pd, out);
+        for (i, o) in out.iter().enumerate() {
+            f[i] = o.re;
+            let eps = o.eps.clone().unwrap_generic(Const::<2>, U1);
+            df[i] = eps[0];
+            df[n + i] = eps[1];
+        }
+    };
+    // On the stack for small models, as in `with_duals`.
+    const STACK: usize = 12;
+    let zero = Dual2::from_re(0.0);
+    if n <= STACK && np <= STACK {
+        let (mut xd, mut pd, mut out) = ([zero; STACK], [zero; STACK], [zero; STACK]);
+        run(&mut xd[..n], &mut pd[..np], &mut out[..n]);
+    } else {
+        run(&mut vec![zero; n], &mut vec![zero; np], &mut vec![zero; n]);
+    }
+}
+
 impl<E: Equations> Model for BuiltIn<E> {
     fn info(&self) -> &ModelInfo {
         self.0.info()
@@ -287,6 +337,22 @@ impl<E: Equations> Model for BuiltIn<E> {
                 df[i] = o.eps;
             }
         })
+    }
+
+    fn rhs_jvp_many(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+        let (n, np) = (x.len(), p.len());
+        if n == 0 {
+            return;
+        }
+        let m = vx.len() / n;
+        for j in (0..m).step_by(2) {
+            let (dx, dp, out) = (&vx[j * n..], &vp[j * np..], &mut df[j * n..]);
+            if j + 1 < m {
+                rhs_jvp_pair(&self.0, t, x, p, &dx[..2 * n], &dp[..2 * np], f, &mut out[..2 * n]);
+            } else {
+                self.rhs_jvp(t, x, p, &dx[..n], &dp[..np], f, &mut out[..n]);
+            }
+        }
     }
 
     fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
@@ -492,5 +558,92 @@ pub(crate) mod fd {
             }
         }
         worst
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A pseudo-random sequence in [-1, 1] (a linear congruential generator).
+    fn sequence(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
+    /// Only `rhs_jvp`: the trait's default `rhs_jvp_many`.
+    struct OneAtATime(Box<dyn Model>);
+
+    impl Model for OneAtATime {
+        fn info(&self) -> &ModelInfo {
+            self.0.info()
+        }
+        fn rhs(&self, t: f64, x: &[f64], p: &[f64], dx: &mut [f64]) {
+            self.0.rhs(t, x, p, dx)
+        }
+        fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+            self.0.rhs_jvp(t, x, p, vx, vp, f, df)
+        }
+        fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
+            self.0.jacobian_x(t, x, p, set)
+        }
+        fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
+            self.0.jacobian_p(t, x, p, set)
+        }
+        fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]) {
+            self.0.outputs(t, x, p, y)
+        }
+        fn outputs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], y: &mut [f64], dy: &mut [f64]) {
+            self.0.outputs_jvp(t, x, p, vx, vp, y, dy)
+        }
+    }
+
+    /// `rhs_jvp_many` (two directions per dual evaluation in the built-in models, one `rhs_jvp`
+    /// each in the trait's default) against one `rhs_jvp` per direction, for every model, with
+    /// options that change the equations, at perturbed states and parameters, for 1 to 5
+    /// directions (so that pairs and a lone last direction both occur). The same derivative
+    /// rules in a different dual type: equal to a few ulps of the row's size.
+    #[test]
+    fn products_of_several_directions_match_one_at_a_time() {
+        let mut next = sequence(3);
+        let option = |name: &str, v: OptionValue| Options::from([(name.to_string(), v)]);
+        let mut cases: Vec<(&str, Options)> = KINDS.iter().map(|&k| (k, Options::new())).collect();
+        cases.push(("nozzle", option("outer", OptionValue::Text("radiation".into()))));
+        cases.push(("nozzle", option("nodes", OptionValue::Integer(13))));
+        cases.push(("nonlinear_rlc", option("source", OptionValue::Text("sin_atan".into()))));
+        cases.push(("hydraulic_loop", option("cooler", OptionValue::Text("off".into()))));
+        for (kind, options) in &cases {
+            let built = build(kind, options, &Constants::new()).unwrap();
+            let info = built.info().clone();
+            let x: Vec<f64> = info.default_x0().iter().map(|v| v * (1.0 + 0.1 * next()) + 0.01 * next()).collect();
+            let p: Vec<f64> = info.default_parameters().iter().map(|v| v * (1.0 + 0.1 * next())).collect();
+            let (n, np) = (x.len(), p.len());
+            let default = OneAtATime(build(kind, options, &Constants::new()).unwrap());
+            for m in 1..=5 {
+                let vx: Vec<f64> = (0..m * n).map(|_| next()).collect();
+                let vp: Vec<f64> = (0..m * np).map(|_| next() * 0.1).collect();
+                let t = 1.7;
+                let mut want = vec![0.0; m * n];
+                let mut f_want = vec![0.0; n];
+                for j in 0..m {
+                    built.rhs_jvp(t, &x, &p, &vx[j * n..(j + 1) * n], &vp[j * np..(j + 1) * np], &mut f_want, &mut want[j * n..(j + 1) * n]);
+                }
+                for model in [built.as_ref(), &default as &dyn Model] {
+                    let mut got = vec![0.0; m * n];
+                    let mut f = vec![0.0; n];
+                    model.rhs_jvp_many(t, &x, &p, &vx, &vp, &mut f, &mut got);
+                    for i in 0..m * n {
+                        let size = want[i].abs() + f_want[i % n].abs() + 1e-300;
+                        assert!((got[i] - want[i]).abs() <= 1e-14 * size, "{kind} {options:?} m={m} entry {i}: {} vs {}", got[i], want[i]);
+                    }
+                    for i in 0..n {
+                        assert!((f[i] - f_want[i]).abs() <= 1e-15 * f_want[i].abs(), "{kind}: f[{i}]");
+                    }
+                }
+            }
+        }
     }
 }

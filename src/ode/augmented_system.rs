@@ -4,8 +4,9 @@
 //!     S_j' = f_x(t, x, p) S_j + f_p(t, x, p) dp_j        (j = 1..m)
 //!
 //! (Hairer, Norsett & Wanner, "Solving ODEs I", section I.14, the variational equation with
-//! respect to parameters.) Each product comes exact from one `Model::rhs_jvp` call. Every model
-//! call goes through here, so the counters in [`Stats`] are exact by construction.
+//! respect to parameters.) The products of all directions come exact from one
+//! `Model::rhs_jvp_many` call at each point. Every model call goes through here, so the counters
+//! in [`Stats`] are exact by construction; `jvp_evals` counts products, one per direction.
 
 use super::{SensitivitySeeds, Stats};
 use crate::model::Model;
@@ -19,8 +20,10 @@ pub struct AugmentedSystem<'a> {
     /// Number of sensitivity directions.
     pub m: usize,
     pub stats: Stats,
-    /// f written by `rhs_jvp` when only the product is wanted.
+    /// f written by `rhs_jvp_many` when only the products are wanted.
     spare_f: Vec<f64>,
+    /// The parameter directions `dp_1 .. dp_m` one after another, as `rhs_jvp_many` takes them.
+    dp: Vec<f64>,
 }
 
 /// Whether every value is finite.
@@ -31,7 +34,8 @@ pub fn all_finite(v: &[f64]) -> bool {
 impl<'a> AugmentedSystem<'a> {
     pub fn new(model: &'a dyn Model, p: &'a [f64], seeds: Option<&'a SensitivitySeeds>, n: usize) -> Self {
         let m = seeds.map_or(0, |s| s.len());
-        AugmentedSystem { model, p, seeds, n, m, stats: Stats::default(), spare_f: vec![0.0; n] }
+        let dp = seeds.map_or_else(Vec::new, |s| s.dp.concat());
+        AugmentedSystem { model, p, seeds, n, m, stats: Stats::default(), spare_f: vec![0.0; n], dp }
     }
 
     /// Length of the augmented vector.
@@ -49,25 +53,19 @@ impl<'a> AugmentedSystem<'a> {
         }
     }
 
-    /// `dy = F(t, y)` for the whole augmented system. With sensitivities, f comes from the first
-    /// `rhs_jvp` call (which writes it anyway), so it costs m products and no separate f.
+    /// `dy = F(t, y)` for the whole augmented system. With sensitivities, f comes with the
+    /// products (which write it anyway), so it costs m products and no separate f.
     /// Returns false when a value is not finite.
     pub fn derivative(&mut self, t: f64, y: &[f64], dy: &mut [f64]) -> bool {
         let n = self.n;
         let (x, s) = y.split_at(n);
         let (dx, ds) = dy.split_at_mut(n);
-        match self.seeds {
-            Some(seeds) if self.m > 0 => {
-                for (j, (sj, dsj)) in s.chunks_exact(n).zip(ds.chunks_exact_mut(n)).enumerate() {
-                    let f = if j == 0 { &mut *dx } else { &mut self.spare_f[..] };
-                    self.model.rhs_jvp(t, x, self.p, sj, &seeds.dp[j], f, dsj);
-                    self.stats.jvp_evals += 1;
-                }
-            }
-            _ => {
-                self.model.rhs(t, x, self.p, dx);
-                self.stats.rhs_evals += 1;
-            }
+        if self.m > 0 {
+            self.model.rhs_jvp_many(t, x, self.p, &s[..self.m * n], &self.dp, dx, &mut ds[..self.m * n]);
+            self.stats.jvp_evals += self.m;
+        } else {
+            self.model.rhs(t, x, self.p, dx);
+            self.stats.rhs_evals += 1;
         }
         all_finite(dy)
     }
@@ -79,11 +77,14 @@ impl<'a> AugmentedSystem<'a> {
         all_finite(f)
     }
 
-    /// `ds = f_x(t, x) v + f_p(t, x) dp_j`; returns false when a value is not finite.
-    pub fn sensitivity_rhs(&mut self, t: f64, x: &[f64], v: &[f64], j: usize, ds: &mut [f64]) -> bool {
-        let Some(seeds) = self.seeds else { return false };
-        self.model.rhs_jvp(t, x, self.p, v, &seeds.dp[j], &mut self.spare_f, ds);
-        self.stats.jvp_evals += 1;
+    /// `ds_j = f_x(t, x) v_j + f_p(t, x) dp_j` for every direction (blocks of n in `v` and
+    /// `ds`); returns false when a value is not finite.
+    pub fn sensitivity_rhs(&mut self, t: f64, x: &[f64], v: &[f64], ds: &mut [f64]) -> bool {
+        if self.m == 0 {
+            return true;
+        }
+        self.model.rhs_jvp_many(t, x, self.p, v, &self.dp, &mut self.spare_f, ds);
+        self.stats.jvp_evals += self.m;
         all_finite(ds)
     }
 }

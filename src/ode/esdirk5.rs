@@ -165,6 +165,9 @@ pub struct Stepper {
     scale: Vec<f64>,
     f: Vec<f64>,
     delta: Vec<f64>,
+    /// g and the correction of the sensitivity iteration, m blocks of n.
+    g: Vec<f64>,
+    delta_sens: Vec<f64>,
     /// Rate estimate carried from stage to stage, grown once a step (Hairer's `faccon`).
     eta_old: f64,
     /// Largest contraction rate seen in the current step.
@@ -207,6 +210,8 @@ impl Stepper {
             scale: vec![0.0; len],
             f: vec![0.0; n],
             delta: vec![0.0; n],
+            g: vec![0.0; n * m],
+            delta_sens: vec![0.0; n * m],
             eta_old: 1.0,
             theta_max: 0.0,
             quintic: None,
@@ -233,9 +238,11 @@ impl Stepper {
         self.newton.load_jacobian(sys.model, t, &y[..self.n], sys.p)
     }
 
-    /// One simplified-Newton (or sensitivity-corrector) solve of `u = base + hg g(u)` for one
-    /// block, where `eval(u, out)` writes g(u). `u` holds the predictor on entry.
-    /// Returns the final eta, or the failure.
+    /// One simplified-Newton (or sensitivity-corrector) solve of `u = base + hg g(u)`, where
+    /// `eval(u, out)` writes g(u) and `u` holds the predictor on entry: the states (one block of
+    /// n), or every sensitivity direction together (m blocks of n, each solved with M). The norm
+    /// of a correction is its largest block RMS, as in the error test. Returns the final eta, or
+    /// the failure.
     #[allow(clippy::too_many_arguments)]
     fn iterate(
         newton: &NewtonMatrix,
@@ -255,9 +262,13 @@ impl Stepper {
         // first iteration, eta carried) then compares eta^2 sum with kappa^2 len and needs
         // neither the square root nor the division of an RMS, whose latencies a step would
         // otherwise wait out some twenty times.
+        let n = newton.dim();
+        if n == 0 {
+            return Ok(eta_start);
+        }
         let mut eta = eta_start;
         let mut sum_old = 0.0;
-        let kappa_sq_len = kappa * kappa * delta.len() as f64;
+        let kappa_sq_len = kappa * kappa * n as f64;
         for it in 0..MAX_NEWTON {
             if !eval(u, g) {
                 return Err(Attempt::NonFinite);
@@ -265,14 +276,19 @@ impl Stepper {
             for ((d, (&bi, &gi)), &ui) in delta.iter_mut().zip(base.iter().zip(g.iter())).zip(u.iter()) {
                 *d = bi + hg * gi - ui;
             }
-            newton.solve(delta);
+            let mut sum: f64 = 0.0;
+            for (block, weights) in delta.chunks_exact_mut(n).zip(scale.chunks_exact(n)) {
+                newton.solve(block);
+                // NaN must not be lost to `max`.
+                let s = scaled_sum_of_squares(block, weights);
+                sum = if s.is_nan() { s } else { sum.max(s) };
+            }
             *iterations += 1;
-            let sum = scaled_sum_of_squares(delta, scale);
             if !sum.is_finite() {
                 return Err(Attempt::NonFinite);
             }
             if it > 0 {
-                let dyno = (sum / delta.len() as f64).sqrt();
+                let dyno = (sum / n as f64).sqrt();
                 let theta = (sum / sum_old).sqrt();
                 *theta_max = theta_max.max(theta);
                 // Divergence, or a rate too slow to reach kappa within the iterations left
@@ -290,7 +306,7 @@ impl Stepper {
                 return Ok(eta);
             }
             // The RMS floored at EPSILON, as a sum of squares.
-            sum_old = sum.max(f64::EPSILON * f64::EPSILON * delta.len() as f64);
+            sum_old = sum.max(f64::EPSILON * f64::EPSILON * n as f64);
         }
         Err(Attempt::Diverged)
     }
@@ -364,36 +380,36 @@ impl Stepper {
                 self.y_new[..n].copy_from_slice(z);
             }
 
-            // The sensitivities of this stage, with the same M (staggered corrector).
-            for j in 0..self.m {
-                let block = n * (1 + j)..n * (2 + j);
+            // The sensitivities of this stage, every direction together, with the same M
+            // (staggered corrector).
+            if self.m > 0 {
+                let sens = n..len;
                 let mut iterations = 0;
                 let z = &*z;
-                let w = &mut sensitivities[block.start - n..block.end - n];
                 let result = Self::iterate(
                     &self.newton,
                     self.kappa,
                     eta.max(f64::EPSILON),
                     hg,
-                    &self.base[block.clone()],
-                    &self.scale[block.clone()],
-                    w,
-                    &mut self.f,
-                    &mut self.delta,
+                    &self.base[sens.clone()],
+                    &self.scale[sens.clone()],
+                    sensitivities,
+                    &mut self.g,
+                    &mut self.delta_sens,
                     &mut self.theta_max,
                     &mut iterations,
-                    |u, g| sys.sensitivity_rhs(ti, z, u, j, g),
+                    |u, g| sys.sensitivity_rhs(ti, z, u, g),
                 );
                 if let Err(e) = result {
                     return e;
                 }
-                let w = &*w;
-                let ki = &mut self.k[i * len + block.start..i * len + block.end];
-                for ((kv, &wv), &bv) in ki.iter_mut().zip(w).zip(&self.base[block.clone()]) {
+                let w = &*sensitivities;
+                let ki = &mut self.k[i * len + n..(i + 1) * len];
+                for ((kv, &wv), &bv) in ki.iter_mut().zip(w).zip(&self.base[sens.clone()]) {
                     *kv = (wv - bv) * inv_hg;
                 }
                 if i == STAGES - 1 {
-                    self.y_new[block].copy_from_slice(w);
+                    self.y_new[sens].copy_from_slice(w);
                 }
             }
         }

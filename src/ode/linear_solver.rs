@@ -223,6 +223,11 @@ impl NewtonMatrix {
         }
     }
 
+    /// The order n of M.
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+
     pub fn is_banded(&self) -> bool {
         matches!(self.layout, Layout::Band { .. })
     }

@@ -81,6 +81,20 @@ impl<'a> SampleOutput<'a> {
 
 /// `out = sum_k coeffs[k] theta^k`, coefficient vectors of length `len` one after another.
 pub fn horner(coeffs: &[f64], len: usize, theta: f64, out: &mut [f64]) {
+    // The quintics of esdirk5 (its stage predictor runs six times a step) in one pass over the
+    // components, each nested product in registers; other degrees a pass per coefficient.
+    if len > 0 && coeffs.len() == 6 * len {
+        let (c0, rest) = coeffs.split_at(len);
+        let (c1, rest) = rest.split_at(len);
+        let (c2, rest) = rest.split_at(len);
+        let (c3, rest) = rest.split_at(len);
+        let (c4, c5) = rest.split_at(len);
+        let terms = c0.iter().zip(c1).zip(c2).zip(c3).zip(c4).zip(c5);
+        for (o, (((((a, b), c), d), e), f)) in out.iter_mut().zip(terms) {
+            *o = a + theta * (b + theta * (c + theta * (d + theta * (e + theta * f))));
+        }
+        return;
+    }
     out.iter_mut().for_each(|o| *o = 0.0);
     for c in coeffs.chunks_exact(len).rev() {
         for (o, &ci) in out.iter_mut().zip(c) {
