@@ -23,8 +23,8 @@
 //! the full model is first needed; LM on the full model continues from there with the normal
 //! tolerances, so everything reported (the minimum, its residuals, Jacobian and uncertainty) is
 //! at full accuracy. Far from a minimum a step's reduction of the objective dwarfs the twin's
-//! error, so the path is the same at a fraction of the cost (inexact Gauss-Newton, the adaptive
-//! accuracy of Bock's parameter-estimation codes). A start whose warm-up fails begins the full
+//! error, so the twin leads where the full model would, at a fraction of the cost (inexact
+//! Gauss-Newton, the adaptive accuracy of Bock's parameter-estimation codes). A start whose warm-up fails begins the full
 //! phase at its own start point.
 
 pub mod bounded_step;
@@ -224,6 +224,17 @@ pub struct LocalFit {
     pub converged: bool,
 }
 
+impl LocalFit {
+    /// The run's counters (both phases).
+    pub fn counters(&self) -> Counters {
+        Counters {
+            iterations: self.iterations,
+            residual_evaluations: self.residual_evaluations,
+            jacobian_evaluations: self.jacobian_evaluations,
+        }
+    }
+}
+
 /// One start: where it began (natural units, after projection onto the constraints) and how it
 /// ended.
 #[derive(Debug, Clone)]
@@ -414,11 +425,7 @@ pub fn estimate(
     };
     let (mut counters, mut warm_up_counters) = (Counters::default(), Counters::default());
     for f in fits() {
-        counters += Counters {
-            iterations: f.iterations,
-            residual_evaluations: f.residual_evaluations,
-            jacobian_evaluations: f.jacobian_evaluations,
-        };
+        counters += f.counters();
         warm_up_counters += f.warm_up;
     }
     let names: Vec<String> = config.parameters.iter().map(|q| q.name.clone()).collect();
@@ -670,11 +677,7 @@ fn run_start(
     // phase then begins at the start point. Its few evaluations are not in the LM counters (the
     // integrator's counters have them).
     let (start, spent) = match local_fit(twin, &warm_config, feasible, theta0.clone()) {
-        Ok(w) => (DVector::from_vec(w.theta), Counters {
-            iterations: w.iterations,
-            residual_evaluations: w.residual_evaluations,
-            jacobian_evaluations: w.jacobian_evaluations,
-        }),
+        Ok(w) => (DVector::from_vec(w.theta.clone()), w.counters()),
         Err(_) => (theta0, Counters::default()),
     };
     let mut fit = local_fit(model, config, feasible, start)?;

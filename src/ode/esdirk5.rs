@@ -20,7 +20,7 @@
 //! - forward sensitivities by the staggered corrector of CVODES (Feehery, Tolsma & Barton 1997;
 //!   Serban & Hindmarsh 2005): once a stage's Newton has converged, that stage's linear
 //!   sensitivity equation `W = base_S + h gamma (f_x(Z_i) W + f_p dp)` is iterated with the same
-//!   factorisation of M, with exact products from `Model::rhs_jvp`.
+//!   factorisation of M, every direction at once, with exact products from `Model::rhs_jvp_many`.
 //!
 //! Dense output: Hermite interpolation of the values and derivatives at the step ends and at the
 //! previous step's start (degree 5, error O(h^6) like the local error of the 5th-order step),
