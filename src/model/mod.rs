@@ -564,15 +564,7 @@ pub(crate) mod fd {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A pseudo-random sequence in [-1, 1] (a linear congruential generator).
-    fn sequence(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::test_support::sequence;
 
     /// Only `rhs_jvp`: the trait's default `rhs_jvp_many`.
     struct OneAtATime(Box<dyn Model>);

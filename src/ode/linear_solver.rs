@@ -387,15 +387,7 @@ fn small_inverse(m: &[f64], n: usize, inverse: &mut [f64]) -> Result<(), Singula
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A deterministic pseudo-random sequence (a linear congruential generator) in [-1, 1].
-    fn sequence(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        }
-    }
+    use crate::test_support::sequence;
 
     fn mat_vec(a: &[f64], n: usize, x: &[f64]) -> Vec<f64> {
         (0..n).map(|i| (0..n).map(|j| a[i * n + j] * x[j]).sum()).collect()
