@@ -304,7 +304,7 @@ fn rhs_jvp_pair<E: Equations>(e: &E, t: f64, x: &[f64], p: &[f64], vx: &[f64], v
         e.rhs(t, xd, pd, out);
         for (i, o) in out.iter().enumerate() {
             f[i] = o.re;
-            let eps = o.eps.clone().unwrap_generic(Const::<2>, U1);
+            let eps = o.eps.unwrap_generic(Const::<2>, U1);
             df[i] = eps[0];
             df[n + i] = eps[1];
         }
