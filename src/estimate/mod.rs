@@ -139,7 +139,8 @@ pub struct EstimationConfig {
     pub starts: usize,
     pub seed: u64,
     pub design: Design,
-    /// Iteration budget of each phase of a start (all alternation rounds together).
+    /// Iteration budget of each start (both phases, all alternation rounds together; the
+    /// full-accuracy phase gets at least one iteration).
     pub max_iter: usize,
     pub tolerances: Tolerances,
     /// Whether starts begin on the model's warm-up twin, when it has one.
@@ -680,7 +681,10 @@ fn run_start(
         Ok(w) => (DVector::from_vec(w.theta.clone()), w.counters()),
         Err(_) => (theta0, Counters::default()),
     };
-    let mut fit = local_fit(model, config, feasible, start)?;
+    // One budget for the start: the full phase gets what the warm-up left, and at least one
+    // iteration, so that a start that spent it all still ends evaluated at full accuracy.
+    let left = (config.max_iter as u64).saturating_sub(spent.iterations).max(1) as usize;
+    let mut fit = local_fit(model, &EstimationConfig { max_iter: left, ..config.clone() }, feasible, start)?;
     fit.iterations += spent.iterations;
     fit.residual_evaluations += spent.residual_evaluations;
     fit.jacobian_evaluations += spent.jacobian_evaluations;
@@ -1179,6 +1183,12 @@ mod tests {
         let start = model.twin.visited.lock().unwrap()[0].clone();
         assert_eq!(start, vec![1.0, 1.0]);
         assert_ne!(model.full.visited.lock().unwrap()[0], start);
+
+        // One iteration budget for both phases: with 4, the warm-up stops at 4 and the full
+        // phase still gets one iteration, so the start ends evaluated on the full model.
+        let short = estimate(&model, &EstimationConfig { max_iter: 4, ..config.clone() }, &quiet).unwrap();
+        let (total, warm_part) = (short.counters.iterations, short.warm_up_counters.iterations);
+        assert!(warm_part <= 4 && total > warm_part && total <= 5, "{total} iterations, {warm_part} warm-up");
 
         // Switched off in the configuration, the twin is never asked.
         let off = WithTwin {
