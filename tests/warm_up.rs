@@ -1,11 +1,12 @@
 //! The warm-up phase (src/estimate/mod.rs, src/objective/mod.rs): each start's first iterations
 //! integrate at rtol 1e-5 instead of the problem's 1e-8. On every shipped problem the fit with the
 //! warm-up must end where the fit without it ends, to a small fraction of a standard error, and
-//! must spend fewer integrator steps; `[fit] warm_up = false` turns it off.
+//! must spend fewer integrator steps; `[fit] warm_up = false` turns it off; and the twin's
+//! tolerance follows the problem's.
 
 mod common;
 
-use common::{fit_with, load, shipped_problems};
+use common::{fit_with, load, shipped_problems, Scratch, CHARGE_CSV, RC_BASE};
 use ident::fit::FitRun;
 
 /// Starts per fit: the problem's first start plus three from the design, enough to leave the
@@ -55,5 +56,27 @@ fn warm_up_reaches_the_same_estimates_with_fewer_steps_on_every_shipped_problem(
         let wc = warm.estimate.warm_up_counters;
         assert!(wc.iterations > 0 && wc.iterations <= warm.estimate.counters.iterations, "{}", problem.name);
         assert!(w.work.steps > 0 && w.work.steps < steps(&warm), "{}", problem.name);
+    }
+}
+
+/// The twin's tolerance for other problem tolerances: 1e3 times looser, capped at rtol 1e-5, and
+/// none at all when the problem's rtol is already 1e-5 or looser. The fit is the same either way.
+#[test]
+fn warm_up_tolerance_follows_the_problems_and_is_skipped_when_already_loose() {
+    let scratch = Scratch::new("warm-up");
+    scratch.write("charge.csv", CHARGE_CSV);
+    for (rtol, atol, twin) in [(1e-10, 1e-12, Some((1e-7, 1e-9))), (1e-7, 1e-9, Some((1e-5, 1e-7))), (1e-5, 1e-7, None), (1e-4, 1e-6, None)] {
+        let text = format!("{RC_BASE}\n[solver]\nrtol = {rtol:e}\natol = {atol:e}\n");
+        let problem = scratch.problem("rc.toml", &text);
+        let run = fit_with(&problem, 2);
+        match (run.warm_up, twin) {
+            (Some(w), Some((r, a))) => {
+                assert!((w.rtol - r).abs() <= 1e-9 * r && (w.atol - a).abs() <= 1e-9 * a, "rtol {rtol}: twin at {} / {}", w.rtol, w.atol);
+                assert!(run.estimate.warm_up_counters.iterations > 0, "rtol {rtol}");
+            }
+            (None, None) => assert_eq!(run.estimate.warm_up_counters.iterations, 0, "rtol {rtol}"),
+            (got, want) => panic!("rtol {rtol}: twin {:?}, expected {want:?}", got.map(|w| (w.rtol, w.atol))),
+        }
+        assert!(run.estimate.best.converged, "rtol {rtol}");
     }
 }
