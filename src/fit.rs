@@ -4,6 +4,7 @@
 
 use std::time::Instant;
 
+use crate::estimate::profile::ParameterProfile;
 use crate::estimate::{
     self, Estimate, EstimationConfig, EstimationError, LinearInequality, Loss, NoiseGroups, ParameterSpace,
 };
@@ -68,6 +69,31 @@ pub struct WarmUp {
 
 /// Fits `problem`; `progress` is called with the number of finished starts.
 pub fn fit(problem: &Problem, overrides: Overrides, progress: &(dyn Fn(usize) + Sync)) -> Result<FitRun, FitError> {
+    fit_then(problem, overrides, progress, |_, _, _| Ok(())).map(|(run, ())| run)
+}
+
+/// The profile likelihood of every estimated parameter around the fit of `problem` (see
+/// `estimate::profile`): the fit, then the profiles; `progress` is called with the number of
+/// finished starts, then `profile_progress` with the number of parameters profiled.
+pub fn profile(
+    problem: &Problem,
+    overrides: Overrides,
+    progress: &(dyn Fn(usize) + Sync),
+    profile_progress: &(dyn Fn(usize) + Sync),
+) -> Result<(FitRun, Vec<ParameterProfile>), FitError> {
+    fit_then(problem, overrides, progress, |model, config, estimate| {
+        Ok(estimate::profile::profile(model, config, estimate, profile_progress)?)
+    })
+}
+
+/// The fit, then `after` with the residual model, the estimator's configuration and the
+/// estimate (the fit's wall time excludes `after`).
+fn fit_then<T>(
+    problem: &Problem,
+    overrides: Overrides,
+    progress: &(dyn Fn(usize) + Sync),
+    after: impl FnOnce(&ProblemResiduals, &EstimationConfig, &Estimate) -> Result<T, FitError>,
+) -> Result<(FitRun, T), FitError> {
     let clock = Instant::now();
     problem.require_data()?;
     let gradient = overrides.gradient.unwrap_or(problem.fit.gradient);
@@ -116,23 +142,28 @@ pub fn fit(problem: &Problem, overrides: Overrides, progress: &(dyn Fn(usize) + 
 
     let predictions = residual_model.predictions(&estimate.best.p, false).map_err(FitError::Final)?;
     let residuals = residual_model.residuals(&predictions);
-    Ok(FitRun {
+    let wall_s = clock.elapsed().as_secs_f64();
+    let work = residual_model.work();
+    let warm_up_work = residual_model.warm_up_work();
+    let then = after(&residual_model, &config, &estimate)?;
+    let run = FitRun {
         estimate,
         methods,
         analyses,
         predictions,
         residuals,
         slots: residual_model.slots().to_vec(),
-        work: residual_model.work(),
+        work,
         warm_up: residual_model
             .warm_up_options()
             .filter(|_| config.warm_up)
-            .map(|o| WarmUp { rtol: o.rtol, atol: o.atol, work: residual_model.warm_up_work() }),
+            .map(|o| WarmUp { rtol: o.rtol, atol: o.atol, work: warm_up_work }),
         gradient,
         starts,
         seed,
-        wall_s: clock.elapsed().as_secs_f64(),
-    })
+        wall_s,
+    };
+    Ok((run, then))
 }
 
 /// The estimator's view of the problem: parameter spaces, constraints, loss, noise groups.

@@ -755,3 +755,49 @@ fn a_closed_stdout_is_not_a_panic() {
     assert!(!stderr.contains("panicked") && !stderr.contains("internal error"), "{stderr}");
     assert_ne!(output.status.code(), Some(101), "{stderr}");
 }
+
+/// `ident profile` on ex2 (nonlinear_rlc, R1 and L): profile.json in the contract's shape, both
+/// parameters identifiable with likelihood-ratio intervals that contain the estimate, sit within
+/// a tenth of the Wald half-width of the Wald ends (301 samples of low noise: a nearly
+/// quadratic profile), and every profile point at or above the best objective; profile.md and one plot a
+/// parameter beside it. A missing problem file is one line and exit 1.
+#[test]
+fn profile_writes_intervals_plots_and_json() {
+    let scratch = Scratch::new("profile");
+    let problem = repo().join("problems/ex2.toml");
+    let problem = problem.to_str().expect("utf-8 path");
+    let out = scratch.path("pr");
+    let run = ident(&scratch.0, &["profile", problem, "--out", out.to_str().expect("utf-8 path"), "--starts", "4", "--quiet"]);
+    assert_success(&run);
+    assert!(run.stdout.is_empty(), "--quiet printed: {}", run.stdout);
+    let doc: Value = serde_json::from_str(&scratch.read("pr/profile.json")).expect("profile.json is JSON");
+    assert_eq!(doc["problem"], "ex2");
+    let parameters = doc["parameters"].as_array().expect("parameters");
+    let names: Vec<&str> = parameters.iter().map(|p| p["name"].as_str().expect("name")).collect();
+    assert_eq!(names, ["R1", "L"]);
+    for p in parameters {
+        for key in ["name", "estimate", "ci95", "identifiable", "points"] {
+            assert!(p.get(key).is_some(), "profile.json lacks {key}: {p}");
+        }
+        let estimate = p["estimate"].as_f64().expect("estimate");
+        let ci: Vec<f64> = p["ci95"].as_array().expect("ci95").iter().map(|v| v.as_f64().expect("a found end")).collect();
+        let wald: Vec<f64> = p["wald_ci95"].as_array().expect("wald_ci95").iter().map(|v| v.as_f64().expect("number")).collect();
+        assert_eq!(p["identifiable"], true);
+        assert!(ci[0] < estimate && estimate < ci[1], "{p}");
+        let half = 0.5 * (wald[1] - wald[0]);
+        assert!((ci[0] - wald[0]).abs() < 0.1 * half && (ci[1] - wald[1]).abs() < 0.1 * half, "LR {ci:?} vs Wald {wald:?}");
+        let points = p["points"].as_array().expect("points");
+        assert!(points.len() >= 5, "{p}");
+        let values: Vec<f64> = points.iter().map(|q| q[0].as_f64().expect("value")).collect();
+        assert!(values.windows(2).all(|w| w[0] < w[1]), "points in increasing value");
+        let best = points.iter().map(|q| q[1].as_f64().expect("objective")).fold(f64::INFINITY, f64::min);
+        let at_estimate = points.iter().find(|q| q[0].as_f64() == Some(estimate)).expect("the estimate is a point")[1].as_f64().expect("objective");
+        assert!(best >= at_estimate - 1e-6 * at_estimate, "a profile point below the fit's optimum: {best} < {at_estimate}");
+        assert!(scratch.path(&format!("pr/profile_{}.svg", p["name"].as_str().expect("name"))).exists());
+    }
+    let md = scratch.read("pr/profile.md");
+    assert!(md.contains("likelihood-ratio 95%") && md.contains("profile_R1.svg") && md.contains("ident profile"), "{md}");
+
+    let missing = ident(&scratch.0, &["profile", "nowhere.toml"]);
+    assert_failure(&missing, &["nowhere.toml"]);
+}

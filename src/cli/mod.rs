@@ -4,6 +4,7 @@
 mod check;
 mod fit;
 mod models;
+mod profile;
 mod simulate;
 mod stiffness;
 
@@ -30,6 +31,8 @@ enum Command {
     Stiffness(stiffness::Args),
     /// Fit every problem with [expect] (or those named) and compare the estimates
     Check(check::Args),
+    /// Profile likelihood of each estimated parameter, with its 95% likelihood-ratio interval
+    Profile(profile::Args),
     /// List the built-in models, or describe one
     Models(models::Args),
 }
@@ -56,6 +59,7 @@ pub fn main() -> ExitCode {
         Command::Simulate(a) => simulate::run(a),
         Command::Stiffness(a) => stiffness::run(a),
         Command::Check(a) => check::run(a),
+        Command::Profile(a) => profile::run(a),
         Command::Models(a) => models::run(a),
     };
     match result {

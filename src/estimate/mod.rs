@@ -30,6 +30,7 @@
 pub mod bounded_step;
 pub mod levenberg_marquardt;
 pub mod multistart;
+pub mod profile;
 pub mod robust;
 pub mod scale;
 pub mod uncertainty;
@@ -702,13 +703,7 @@ fn local_fit(
 ) -> Result<LocalFit, String> {
     let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
     let n = model.n_residuals();
-    let estimated: Vec<(usize, Vec<usize>)> = match &config.noise {
-        Some(g) => (0..g.names.len())
-            .filter(|&k| g.estimate[k])
-            .map(|k| (k, (0..n).filter(|&i| g.group_of[i] == k).collect()))
-            .collect(),
-        None => vec![],
-    };
+    let estimated = estimated_groups(config, n);
     let n_groups = config.noise.as_ref().map_or(0, |g| g.names.len());
     let mut noise_scales = vec![1.0; n_groups];
     let mut problem = WeightedResiduals {
@@ -802,6 +797,31 @@ fn local_fit(
     Err(format!(
         "noise scales still changing after {NOISE_ROUNDS} alternation rounds"
     ))
+}
+
+/// The noise groups whose scale is estimated, each with the residuals it covers.
+fn estimated_groups(config: &EstimationConfig, n: usize) -> Vec<(usize, Vec<usize>)> {
+    match &config.noise {
+        Some(g) => (0..g.names.len())
+            .filter(|&k| g.estimate[k])
+            .map(|k| (k, (0..n).filter(|&i| g.group_of[i] == k).collect()))
+            .collect(),
+        None => vec![],
+    }
+}
+
+/// The objective and -2 ln L of the model's residuals `raw` at fixed parameters, the estimated
+/// noise scales at their closed-form optimum: a fit with nothing left to adjust (a profile
+/// point of a one-parameter problem).
+pub(crate) fn objective_of(config: &EstimationConfig, raw: &[f64]) -> Result<(f64, f64), String> {
+    let n = raw.len();
+    let n_groups = config.noise.as_ref().map_or(0, |g| g.names.len());
+    let (mut scales, mut divisor) = (vec![1.0; n_groups], vec![1.0; n]);
+    update_noise(config.loss, &estimated_groups(config, n), raw, &mut scales, &mut divisor)?;
+    let r: Vec<f64> = raw.iter().zip(&divisor).map(|(v, s)| v / s).collect();
+    let m2ll = robust::minus_two_log_likelihood(config.loss, &r, &residual_sigma(config, &divisor));
+    let objective = if noise_estimated(config) { m2ll } else { config.loss.objective(&r) };
+    Ok((objective, m2ll))
 }
 
 /// Noise scale of every estimated group from the raw residuals, and the per-residual divisors.

@@ -34,12 +34,12 @@ fn cell(text: &str) -> String {
 }
 
 /// A name as inline code, safe inside a table cell.
-fn code(name: &str) -> String {
+pub(super) fn code(name: &str) -> String {
     let fence = if name.contains('`') { "``" } else { "`" };
     cell(&format!("{fence}{name}{fence}"))
 }
 
-fn table(out: &mut String, header: &[&str], rows: &[Vec<String>]) -> fmt::Result {
+pub(super) fn table(out: &mut String, header: &[&str], rows: &[Vec<String>]) -> fmt::Result {
     writeln!(out, "| {} |", header.iter().map(|h| cell(h)).collect::<Vec<_>>().join(" | "))?;
     writeln!(out, "|{}", " --- |".repeat(header.len()))?;
     for row in rows {
@@ -48,7 +48,7 @@ fn table(out: &mut String, header: &[&str], rows: &[Vec<String>]) -> fmt::Result
     writeln!(out)
 }
 
-fn image(out: &mut String, alt: &str, file: &str) -> fmt::Result {
+pub(super) fn image(out: &mut String, alt: &str, file: &str) -> fmt::Result {
     let alt = alt.replace(['[', ']'], "");
     writeln!(out, "![{alt}]({file})\n")
 }

@@ -13,6 +13,7 @@ mod fit_json;
 pub mod goodness;
 mod markdown;
 pub mod numbers;
+pub mod profile;
 mod plots;
 mod residuals_csv;
 pub mod summary;

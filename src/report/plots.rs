@@ -107,7 +107,7 @@ pub fn pooled_residuals(s: &FitSummary, output: &str) -> Vec<f64> {
 }
 
 /// A file-name-safe form of a name: ASCII letters, digits, '-' and '_' kept, anything else '_'.
-fn safe(name: &str) -> String {
+pub(super) fn safe(name: &str) -> String {
     let s: String =
         name.chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
     if s.is_empty() {
@@ -616,4 +616,67 @@ mod tests {
         assert_eq!(check_xml(&svg).as_deref(), Ok("svg"));
         assert!(svg.contains("a&lt;b &amp; c"));
     }
+}
+
+/// What the profile plot of one parameter shows (natural units on x).
+pub struct ProfileCurve<'a> {
+    pub name: &'a str,
+    pub unit: &'a str,
+    /// (value, rise of -2 ln L above the profile's minimum), in increasing value.
+    pub rise: &'a [(f64, f64)],
+    /// The Wald approximation's rise at the same values: ((theta - theta_hat) / SE_theta)^2.
+    pub wald: &'a [(f64, f64)],
+    pub threshold: f64,
+    /// The likelihood-ratio interval's ends that were found.
+    pub ends: &'a [f64],
+}
+
+/// The profile of one parameter: the rise of -2 ln L against the held value, the 95% threshold,
+/// the quadratic that the Wald interval assumes, and the interval's ends.
+pub fn profile(c: &ProfileCurve<'_>) -> Result<String, String> {
+    let (x0, x1) = span(c.rise.iter().map(|p| p.0));
+    let top = c.rise.iter().map(|p| p.1).fold(c.threshold * 1.25, f64::max);
+    let (y0, y1) = (0.0 - 0.03 * top, top * 1.05);
+    let wald: Vec<(f64, f64)> = c.wald.iter().copied().filter(|p| p.1 <= y1).collect();
+    let corner = quiet_corner(&[c.rise, wald.as_slice()].concat(), (x0, x1), (y0, y1));
+    let title = format!("Profile likelihood of {}", c.name);
+    canvas(|root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, (FONT, 26))
+            .margin(14)
+            .x_label_area_size(50)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(message)?;
+        chart
+            .configure_mesh()
+            .x_desc(with_unit(c.name, c.unit))
+            .y_desc("rise of -2 ln L")
+            .x_label_formatter(&|v| sig(*v, 4))
+            .y_label_formatter(&|v| sig(*v, 3))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 19))
+            .draw()
+            .map_err(message)?;
+        chart
+            .draw_series(LineSeries::new(vec![(x0, c.threshold), (x1, c.threshold)], GREY_.stroke_width(1)))
+            .map_err(message)?
+            .label(format!("95% threshold ({})", sig(c.threshold, 4)))
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREY_.stroke_width(1)));
+        chart
+            .draw_series(LineSeries::new(wald.iter().copied(), ORANGE_.stroke_width(2)))
+            .map_err(message)?
+            .label("Wald (quadratic) approximation")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], ORANGE_.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(c.rise.iter().copied(), BLUE_.stroke_width(2)))
+            .map_err(message)?
+            .label("profile")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLUE_.stroke_width(2)));
+        chart.draw_series(c.rise.iter().map(|&p| Circle::new(p, 3, BLUE_.filled()))).map_err(message)?;
+        for &end in c.ends {
+            chart.draw_series(LineSeries::new(vec![(end, y0), (end, y1)], RED_.stroke_width(1))).map_err(message)?;
+        }
+        legend(&mut chart, corner)
+    })
 }
