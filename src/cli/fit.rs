@@ -1,6 +1,5 @@
 //! `ident fit P.toml [--out DIR] [--starts N] [--seed S] [--gradient forward|adjoint|fd] [--quiet]`
 
-use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Result;
@@ -11,59 +10,35 @@ use crate::report;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The problem file
-    problem: PathBuf,
-    /// Output folder (default: the problem's [report] out, else reports/<name>)
-    #[arg(long, value_name = "DIR")]
-    out: Option<PathBuf>,
-    /// Number of multistart runs (default: the problem's [fit] starts)
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
-    starts: Option<u64>,
-    /// Seed of the multistart design (default: the problem's [fit] seed)
-    #[arg(long, value_name = "S")]
-    seed: Option<u64>,
+    #[command(flatten)]
+    fit: super::FitArgs,
     /// How the residuals are differentiated
     #[arg(long, value_parser = ["forward", "adjoint", "fd"])]
     gradient: Option<String>,
-    /// No progress bar and no summary on standard output
-    #[arg(long)]
-    quiet: bool,
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
-    let problem = Problem::load(&args.problem)?;
+    let problem = Problem::load(&args.fit.problem)?;
     let overrides = Overrides {
-        starts: args.starts.map(|n| n as usize),
-        seed: args.seed,
+        starts: args.fit.starts.map(|n| n as usize),
+        seed: args.fit.seed,
         gradient: args.gradient.as_deref().and_then(GradientKind::from_name),
     };
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
-    let bar = super::show_progress(args.quiet).then(|| {
-        let bar = indicatif::ProgressBar::new(starts as u64);
-        bar.set_style(
-            indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} starts, {elapsed}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        bar.set_message(format!("fitting {}", problem.name));
-        bar
-    });
+    let bar = super::progress_bar(args.fit.quiet, starts, "starts", format!("fitting {}", problem.name));
     let progress = |done: usize| {
         if let Some(bar) = &bar {
             bar.set_position(done as u64);
         }
     };
-    let run = fit::fit(&problem, overrides, &progress).map_err(|e| match e {
-        // Problem errors name the file already.
-        fit::FitError::Problem(e) => anyhow::Error::new(e),
-        other => anyhow::Error::new(other).context(super::shown(&args.problem)),
-    })?;
+    let run = fit::fit(&problem, overrides, &progress).map_err(|e| super::fit_error(e, &args.fit.problem))?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    let out = args.out.clone().unwrap_or_else(|| super::default_out_dir(&problem));
+    let out = args.fit.out.clone().unwrap_or_else(|| super::default_out_dir(&problem));
     let summary = report::summary::summarise(&problem, &run, &command(&args));
     report::write_fit(&summary, &out)?;
-    if !args.quiet {
+    if !args.fit.quiet {
         println!("{}: {} ({} starts, {} reached the best, {:.2} s)", problem.name, problem.title, run.starts, summary.multistart.best_hits, run.wall_s);
         for p in summary.estimated.iter().chain(&summary.noise) {
             println!(
@@ -83,16 +58,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 /// The command line that reproduces the report (paths as the user gave them).
 fn command(args: &Args) -> String {
-    let mut c = format!("ident fit {}", args.problem.display());
-    if let Some(o) = &args.out {
-        c.push_str(&format!(" --out {}", o.display()));
-    }
-    if let Some(n) = args.starts {
-        c.push_str(&format!(" --starts {n}"));
-    }
-    if let Some(s) = args.seed {
-        c.push_str(&format!(" --seed {s}"));
-    }
+    let mut c = format!("ident fit {}", args.fit.problem.display());
+    c.push_str(&args.fit.options());
     if let Some(g) = &args.gradient {
         c.push_str(&format!(" --gradient {g}"));
     }

@@ -94,6 +94,63 @@ fn show_progress(quiet: bool) -> bool {
     !quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal()
 }
 
+/// The arguments of every command that fits a problem.
+#[derive(clap::Args)]
+struct FitArgs {
+    /// The problem file
+    problem: PathBuf,
+    /// Output folder (default: the problem's [report] out, else reports/<name>)
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Number of multistart runs (default: the problem's [fit] starts)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    starts: Option<u64>,
+    /// Seed of the multistart design (default: the problem's [fit] seed)
+    #[arg(long, value_name = "S")]
+    seed: Option<u64>,
+    /// No progress bar and no summary on standard output
+    #[arg(long)]
+    quiet: bool,
+}
+
+impl FitArgs {
+    /// The options as the reproduce line writes them (paths as the user gave them).
+    fn options(&self) -> String {
+        let mut c = String::new();
+        if let Some(o) = &self.out {
+            c.push_str(&format!(" --out {}", o.display()));
+        }
+        if let Some(n) = self.starts {
+            c.push_str(&format!(" --starts {n}"));
+        }
+        if let Some(s) = self.seed {
+            c.push_str(&format!(" --seed {s}"));
+        }
+        c
+    }
+}
+
+/// A bar over `len` items, labelled `message`, when long work may show one (`show_progress`).
+fn progress_bar(quiet: bool, len: usize, unit: &str, message: String) -> Option<indicatif::ProgressBar> {
+    show_progress(quiet).then(|| {
+        let bar = indicatif::ProgressBar::new(len as u64);
+        bar.set_style(
+            indicatif::ProgressStyle::with_template(&format!("{{msg}} [{{bar:30}}] {{pos}}/{{len}} {unit}, {{elapsed}}"))
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        bar.set_message(message);
+        bar
+    })
+}
+
+/// A fit's failure as one line: problem errors name the file already, the others get it.
+fn fit_error(e: crate::fit::FitError, problem: &std::path::Path) -> anyhow::Error {
+    match e {
+        crate::fit::FitError::Problem(e) => anyhow::Error::new(e),
+        other => anyhow::Error::new(other).context(shown(problem)),
+    }
+}
+
 /// A path as the user wrote it relative to the current directory, for messages and reports.
 fn shown(path: &std::path::Path) -> String {
     path.display().to_string()

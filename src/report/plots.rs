@@ -8,6 +8,7 @@ use std::collections::HashSet;
 use std::fmt::Display;
 
 use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -165,6 +166,35 @@ fn canvas(draw: impl FnOnce(&Area<'_>) -> Result<(), String>) -> Result<String, 
     Ok(svg)
 }
 
+/// Axes of the f64-by-f64 plots: a chart on `root` with the title, the ranges and the axis
+/// descriptions, labels with `x_digits` and `y_digits` significant figures.
+fn axes<'a, 'b>(
+    root: &'a Area<'b>,
+    title: &str,
+    (x, y): (std::ops::Range<f64>, std::ops::Range<f64>),
+    (x_desc, y_desc): (&str, &str),
+    (x_digits, y_digits): (usize, usize),
+) -> Result<ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>, String> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FONT, 26))
+        .margin(14)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(x, y)
+        .map_err(message)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| sig(*v, x_digits))
+        .y_label_formatter(&|v| sig(*v, y_digits))
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 19))
+        .draw()
+        .map_err(message)?;
+    Ok(chart)
+}
+
 /// "name [unit]", or the name alone when it has no unit.
 fn with_unit(name: &str, unit: &str) -> String {
     if unit.is_empty() {
@@ -238,23 +268,7 @@ fn fit(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
     let corner = quiet_corner(&[data.as_slice(), model.as_slice()].concat(), (x0, x1), (y0, y1));
     let title = format!("{}: {}, data and fitted model", exp.name, obs.output);
     canvas(|root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 26))
-            .margin(14)
-            .x_label_area_size(50)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(message)?;
-        chart
-            .configure_mesh()
-            .x_desc(with_unit("t", &s.time_unit))
-            .y_desc(with_unit(&obs.output, &obs.unit))
-            .x_label_formatter(&|v| sig(*v, 4))
-            .y_label_formatter(&|v| sig(*v, 4))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 19))
-            .draw()
-            .map_err(message)?;
+        let mut chart = axes(root, &title, (x0..x1, y0..y1), (&with_unit("t", &s.time_unit), &with_unit(&obs.output, &obs.unit)), (4, 4))?;
         chart
             .draw_series(data.iter().map(|&p| Circle::new(p, 3, BLUE_.filled())))
             .map_err(message)?
@@ -297,23 +311,7 @@ fn residuals(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
     let corner = quiet_corner(&marks, (x0, x1), (-m, m));
     let title = format!("{}: {}, weighted residuals", exp.name, obs.output);
     canvas(|root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 26))
-            .margin(14)
-            .x_label_area_size(50)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, -m..m)
-            .map_err(message)?;
-        chart
-            .configure_mesh()
-            .x_desc(with_unit("t", &s.time_unit))
-            .y_desc("(model - data) / sigma")
-            .x_label_formatter(&|v| sig(*v, 4))
-            .y_label_formatter(&|v| sig(*v, 3))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 19))
-            .draw()
-            .map_err(message)?;
+        let mut chart = axes(root, &title, (x0..x1, -m..m), (&with_unit("t", &s.time_unit), "(model - data) / sigma"), (4, 3))?;
         chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
         for sign in [1.0, -1.0] {
             let series = chart
@@ -391,23 +389,7 @@ fn histogram(s: &FitSummary, output: &str) -> Result<String, String> {
     let top = density.iter().chain(curve.iter().map(|p| &p.1)).fold(0.0f64, |a, &b| a.max(b)) * 1.15;
     let title = format!("{output}: distribution of the weighted residuals (n = {n})");
     canvas(|root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 26))
-            .margin(14)
-            .x_label_area_size(50)
-            .y_label_area_size(80)
-            .build_cartesian_2d(-m..m, 0.0..top)
-            .map_err(message)?;
-        chart
-            .configure_mesh()
-            .x_desc("(model - data) / sigma")
-            .y_desc("density")
-            .x_label_formatter(&|v| sig(*v, 3))
-            .y_label_formatter(&|v| sig(*v, 3))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 19))
-            .draw()
-            .map_err(message)?;
+        let mut chart = axes(root, &title, (-m..m, 0.0..top), ("(model - data) / sigma", "density"), (3, 3))?;
         chart
             .draw_series(density.iter().enumerate().map(|(i, &d)| {
                 let left = -m + i as f64 * width;
@@ -641,23 +623,7 @@ pub fn profile(c: &ProfileCurve<'_>) -> Result<String, String> {
     let corner = quiet_corner(&[c.rise, wald.as_slice()].concat(), (x0, x1), (y0, y1));
     let title = format!("Profile likelihood of {}", c.name);
     canvas(|root| {
-        let mut chart = ChartBuilder::on(root)
-            .caption(title, (FONT, 26))
-            .margin(14)
-            .x_label_area_size(50)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(message)?;
-        chart
-            .configure_mesh()
-            .x_desc(with_unit(c.name, c.unit))
-            .y_desc("rise of -2 ln L")
-            .x_label_formatter(&|v| sig(*v, 4))
-            .y_label_formatter(&|v| sig(*v, 3))
-            .label_style((FONT, 16))
-            .axis_desc_style((FONT, 19))
-            .draw()
-            .map_err(message)?;
+        let mut chart = axes(root, &title, (x0..x1, y0..y1), (&with_unit(c.name, c.unit), "rise of -2 ln L"), (4, 3))?;
         chart
             .draw_series(LineSeries::new(vec![(x0, c.threshold), (x1, c.threshold)], GREY_.stroke_width(1)))
             .map_err(message)?
