@@ -87,6 +87,11 @@ fn profile_one(model: &dyn ResidualModel, config: &EstimationConfig, fit: &Estim
     let mut points = vec![(theta_hat, centre.clone())];
     let mut notes = Vec::new();
     for direction in [-1.0, 1.0] {
+        let side = if direction < 0.0 { "lower" } else { "upper" };
+        if (if direction < 0.0 { bounds[0] } else { bounds[1] } - theta_hat) * direction <= 0.0 {
+            notes.push(format!("{} is at its {side} bound", q.name));
+            continue;
+        }
         let mut others = fit.best.p.clone();
         let mut step = first_step;
         let mut theta = theta_hat;
@@ -114,7 +119,7 @@ fn profile_one(model: &dyn ResidualModel, config: &EstimationConfig, fit: &Estim
                 break;
             }
             if at_bound {
-                notes.push(format!("{} reaches its {} bound {value} below the threshold", q.name, if direction < 0.0 { "lower" } else { "upper" }));
+                notes.push(format!("{} reaches its {side} bound {value} below the threshold", q.name));
                 break;
             }
             if rise.abs() < FLAT_RISE {
@@ -369,6 +374,36 @@ mod tests {
         for p in &pr.points {
             assert!((p.objective - chi2(p.value)).abs() <= 1e-6 * chi2(p.value), "k = {}", p.value);
         }
+    }
+
+    /// The straight line again with a's upper bound below its unconstrained optimum: the fit
+    /// ends on the bound, the upper side is open from the start, the lower side still crosses.
+    #[test]
+    fn an_estimate_on_its_bound_has_an_open_side() {
+        let t: Vec<f64> = (0..40).map(|i| 0.25 * i as f64).collect();
+        let y: Vec<f64> = t.iter().enumerate().map(|(i, t)| 1.5 - 0.7 * t + 0.3 * noise(i)).collect();
+        let s = 0.1;
+        let (tt, yy) = (t.clone(), y.clone());
+        let model = Closure {
+            np: 2,
+            nr: t.len(),
+            f: Box::new(move |p: &[f64]| {
+                let r = tt.iter().zip(&yy).map(|(t, y)| (p[0] + p[1] * t - y) / s).collect();
+                let j = DMatrix::from_fn(tt.len(), 2, |i, c| if c == 0 { 1.0 / s } else { tt[i] / s });
+                (r, j)
+            }),
+        };
+        let config = EstimationConfig::new(
+            vec![space("a", 0.0, -10.0, 1.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
+            t.len(),
+        );
+        let fit = estimate(&model, &config, &|_| {}).unwrap();
+        assert!((fit.best.p[0] - 1.0).abs() < 1e-9, "a = {}", fit.best.p[0]);
+        let pr = &profile(&model, &config, &fit, &|_| {}).unwrap()[0];
+        assert!(pr.ci95[0].is_some_and(|lo| lo < 1.0) && pr.ci95[1].is_none(), "{:?}", pr.ci95);
+        assert!(!pr.identifiable);
+        assert_eq!(pr.notes, ["a is at its upper bound"]);
+        assert!(pr.points.iter().all(|p| p.value <= 1.0) && pr.points.windows(2).all(|w| w[0].value < w[1].value));
     }
 
     /// r depends on a b only: the profile of a is flat (b makes up for any a) over the whole
