@@ -176,6 +176,16 @@ struct Observable<'a> {
     n_used: usize,
     rmse: Option<f64>,
     fit_percent: Option<f64>,
+    /// Ljung-Box test of the residuals (null when the series is too short).
+    whiteness: Option<WhitenessJson>,
+}
+
+#[derive(Serialize)]
+struct WhitenessJson {
+    lags: usize,
+    q: Option<f64>,
+    p_value: Option<f64>,
+    white: bool,
 }
 
 fn eigenvalues(ev: &[(f64, f64)]) -> Vec<[Option<f64>; 2]> {
@@ -286,6 +296,7 @@ pub fn render(s: &FitSummary) -> Result<String, ReportError> {
                         n_used: o.data.iter().zip(&o.residuals).filter(|(d, r)| d.is_finite() && r.is_finite()).count(),
                         rmse: num(o.rmse),
                         fit_percent: num(o.fit_percent),
+                        whiteness: o.whiteness.map(|w| WhitenessJson { lags: w.lags, q: num(w.q), p_value: num(w.p_value), white: w.white }),
                     })
                     .collect(),
             })

@@ -29,6 +29,122 @@ pub fn fit_percent(data: &[f64], model: &[f64]) -> f64 {
     100.0 * (1.0 - (err2 / dev2).sqrt())
 }
 
+/// The Ljung-Box portmanteau test of a residual series for autocorrelation (Ljung & Box 1978,
+/// "On a measure of lack of fit in time series models", Biometrika 65): with rho_k the sample
+/// autocorrelation at lag k of the finite residuals in time order, n of them,
+/// Q = n (n + 2) sum_{k=1..h} rho_k^2 / (n - k), chi-square with h degrees of freedom for white
+/// residuals. Correlated residuals mean structure the model does not explain, and standard errors
+/// from J'J that are too small. h = min(20, n / 5), as is usual for a few hundred samples.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Whiteness {
+    pub lags: usize,
+    pub q: f64,
+    pub p_value: f64,
+    /// p >= 0.05: no autocorrelation detected at the 5% level.
+    pub white: bool,
+}
+
+/// The test of `residuals` (non-finite values, skipped cells, are left out); None for fewer than
+/// 10 residuals or a constant series.
+pub fn ljung_box(residuals: &[f64]) -> Option<Whiteness> {
+    let r: Vec<f64> = residuals.iter().copied().filter(|v| v.is_finite()).collect();
+    let n = r.len();
+    if n < 10 {
+        return None;
+    }
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let centred: Vec<f64> = r.iter().map(|v| v - mean).collect();
+    let c0: f64 = centred.iter().map(|v| v * v).sum();
+    if !(c0 > 0.0) {
+        return None;
+    }
+    let lags = (n / 5).min(20);
+    let q = (1..=lags)
+        .map(|k| {
+            let ck: f64 = centred[k..].iter().zip(&centred).map(|(a, b)| a * b).sum();
+            let rho = ck / c0;
+            rho * rho / (n - k) as f64
+        })
+        .sum::<f64>()
+        * (n * (n + 2)) as f64;
+    let p_value = chi_square_sf(q, lags as f64);
+    Some(Whiteness { lags, q, p_value, white: p_value >= 0.05 })
+}
+
+/// P(X > x) for X chi-square with k degrees of freedom: the regularised upper incomplete gamma
+/// function Q(k/2, x/2), by its series below a + 1 and its continued fraction above (Press et
+/// al., "Numerical Recipes", 3rd ed., section 6.2), to about 1e-14.
+pub fn chi_square_sf(x: f64, k: f64) -> f64 {
+    let (a, x) = (0.5 * k, 0.5 * x);
+    if x <= 0.0 {
+        return 1.0;
+    }
+    let log_prefactor = a * x.ln() - x - ln_gamma(a);
+    if x < a + 1.0 {
+        // P(a, x) = e^-x x^a / Gamma(a + 1) sum x^n / ((a + 1) .. (a + n)).
+        let (mut term, mut sum, mut ap) = (1.0 / a, 1.0 / a, a);
+        for _ in 0..1000 {
+            ap += 1.0;
+            term *= x / ap;
+            sum += term;
+            if term.abs() < sum.abs() * 1e-16 {
+                break;
+            }
+        }
+        1.0 - sum * log_prefactor.exp()
+    } else {
+        // Q(a, x) by the modified Lentz evaluation of its continued fraction.
+        let tiny = 1e-300;
+        let mut b = x + 1.0 - a;
+        let mut c = 1.0 / tiny;
+        let mut d = 1.0 / b;
+        let mut h = d;
+        for i in 1..1000 {
+            let an = -(i as f64) * (i as f64 - a);
+            b += 2.0;
+            d = an * d + b;
+            if d.abs() < tiny {
+                d = tiny;
+            }
+            c = b + an / c;
+            if c.abs() < tiny {
+                c = tiny;
+            }
+            d = 1.0 / d;
+            let delta = d * c;
+            h *= delta;
+            if (delta - 1.0).abs() < 1e-16 {
+                break;
+            }
+        }
+        log_prefactor.exp() * h
+    }
+}
+
+/// ln Gamma(x) for x > 0, Lanczos' approximation with g = 7 and nine terms (about 1e-15).
+fn ln_gamma(x: f64) -> f64 {
+    const G: f64 = 7.0;
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if x < 0.5 {
+        // Reflection: Gamma(x) Gamma(1 - x) = pi / sin(pi x).
+        return (std::f64::consts::PI / (std::f64::consts::PI * x).sin()).ln() - ln_gamma(1.0 - x);
+    }
+    let x = x - 1.0;
+    let t = x + G + 0.5;
+    let series = C[1..].iter().enumerate().fold(C[0], |s, (i, c)| s + c / (x + i as f64 + 1.0));
+    0.5 * (2.0 * std::f64::consts::PI).ln() + (x + 0.5) * t.ln() - t + series.ln()
+}
+
 fn used<'a>(data: &'a [f64], model: &'a [f64]) -> impl Iterator<Item = (f64, f64)> + 'a {
     data.iter().zip(model).map(|(&y, &m)| (y, m)).filter(|(y, m)| y.is_finite() && m.is_finite())
 }
@@ -36,6 +152,67 @@ fn used<'a>(data: &'a [f64], model: &'a [f64]) -> impl Iterator<Item = (f64, f64
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::rngs::StdRng;
+    use rand::SeedableRng;
+    use rand_distr::{Distribution, Normal};
+
+    /// Known values: chi-square(k) 0.95 quantiles (scipy.stats.chi2.ppf(0.95, k), the tables'
+    /// 3.841, 5.991, 18.31, 31.41), k = 2 where the tail is exactly exp(-x/2), and ln Gamma at
+    /// integers and at 1/2 (ln sqrt(pi)).
+    #[test]
+    fn chi_square_tail_matches_tables_and_closed_forms() {
+        for (x, k) in [(3.841_458_820_694_124, 1.0), (5.991_464_547_107_979, 2.0), (18.307_038_053_275_146, 10.0), (31.410_432_844_230_918, 20.0)] {
+            assert!((chi_square_sf(x, k) - 0.05).abs() < 1e-12, "k = {k}: {}", chi_square_sf(x, k));
+        }
+        for x in [0.1f64, 1.0, 2.9, 3.1, 10.0, 60.0] {
+            let exact = (-0.5 * x).exp();
+            assert!((chi_square_sf(x, 2.0) - exact).abs() <= 1e-13 * exact.max(1e-300) + 1e-16, "x = {x}");
+        }
+        assert_eq!(chi_square_sf(0.0, 3.0), 1.0);
+        for (n, f) in [(1.0, 1.0), (2.0, 1.0), (5.0, 24.0), (11.0, 3628800.0)] {
+            assert!((ln_gamma(n) - f64::ln(f)).abs() < 1e-13, "ln Gamma({n})");
+        }
+        assert!((ln_gamma(0.5) - std::f64::consts::PI.sqrt().ln()).abs() < 1e-14);
+    }
+
+    /// White Gaussian residuals: over 400 series of 300 the mean of Q is the chi-square mean h
+    /// = 20 (within 4 standard errors, sqrt(2h / 400) each) and the test rejects at about its
+    /// 5% level (within 4 binomial standard errors); an AR(1) series with coefficient 0.6 is
+    /// rejected far beyond any doubt.
+    #[test]
+    fn ljung_box_has_its_level_on_white_noise_and_rejects_correlated_residuals() {
+        let normal = Normal::new(0.0, 1.0).unwrap();
+        let (m, n) = (400usize, 300usize);
+        let (mut sum_q, mut rejected) = (0.0, 0usize);
+        for seed in 0..m as u64 {
+            let mut rng = StdRng::seed_from_u64(seed);
+            let r: Vec<f64> = (0..n).map(|_| normal.sample(&mut rng)).collect();
+            let w = ljung_box(&r).unwrap();
+            assert_eq!(w.lags, 20);
+            sum_q += w.q;
+            rejected += usize::from(!w.white);
+        }
+        let mean_q = sum_q / m as f64;
+        assert!((mean_q - 20.0).abs() <= 4.0 * (40.0 / m as f64).sqrt(), "mean Q {mean_q}");
+        let rate = rejected as f64 / m as f64;
+        assert!((rate - 0.05).abs() <= 4.0 * (0.05 * 0.95 / m as f64).sqrt(), "rejection rate {rate}");
+
+        let mut rng = StdRng::seed_from_u64(99);
+        let mut x = 0.0;
+        let ar: Vec<f64> = (0..n)
+            .map(|_| {
+                x = 0.6 * x + normal.sample(&mut rng);
+                x
+            })
+            .collect();
+        let w = ljung_box(&ar).unwrap();
+        assert!(!w.white && w.p_value < 1e-10, "{w:?}");
+        // Skipped cells are left out; too short or constant series have no test.
+        let mut gappy = ar.clone();
+        gappy[5] = f64::NAN;
+        assert_eq!(ljung_box(&gappy).unwrap().lags, 20);
+        assert!(ljung_box(&[1.0; 50]).is_none() && ljung_box(&ar[..9]).is_none());
+    }
 
     // The hand-computed values below are exact in decimal; 1e-12 leaves room for the few
     // roundings of a sum of squares and a square root of numbers of order one.

@@ -406,11 +406,21 @@ fn goodness(out: &mut String, s: &FitSummary) -> fmt::Result {
         .iter()
         .flat_map(|e| {
             e.observables.iter().map(move |o| {
-                vec![code(&e.name), code(&o.output), sig(o.rmse, 4), o.unit.clone(), sig(o.fit_percent, 4)]
+                let (q, p, white) = match o.whiteness {
+                    Some(w) => (format!("{} ({} lags)", sig(w.q, 4), w.lags), sig(w.p_value, 3), if w.white { "yes" } else { "no" }.to_string()),
+                    None => ("n/a".into(), "n/a".into(), "n/a".into()),
+                };
+                vec![code(&e.name), code(&o.output), sig(o.rmse, 4), o.unit.clone(), sig(o.fit_percent, 4), q, p, white]
             })
         })
         .collect();
-    table(out, &["experiment", "output", "RMSE", "unit", "fit %"], &rows)
+    table(out, &["experiment", "output", "RMSE", "unit", "fit %", "Ljung-Box Q", "p", "white"], &rows)?;
+    writeln!(
+        out,
+        "Ljung-Box: the residuals' autocorrelation up to min(20, n/5) lags against chi-square; \
+         p < 0.05 says the residuals are correlated in time (structure the model misses), and then \
+         the standard errors above, which assume independent noise, are too small.\n"
+    )
 }
 
 fn counters(out: &mut String, s: &FitSummary) -> fmt::Result {

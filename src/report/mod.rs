@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-pub use goodness::{fit_percent, rmse};
+pub use goodness::{fit_percent, ljung_box, rmse, Whiteness};
 
 /// Errors in writing a report.
 #[derive(Debug, thiserror::Error)]
@@ -186,6 +186,9 @@ pub struct ObservableFit {
     pub rmse: f64,
     /// Normalised fit in percent, as MATLAB's `compare` ([`fit_percent`]).
     pub fit_percent: f64,
+    /// The Ljung-Box test of the residuals for autocorrelation ([`ljung_box`]); None for a
+    /// series too short to test.
+    pub whiteness: Option<Whiteness>,
 }
 
 /// Local stiffness of one experiment at t0.
@@ -349,7 +352,7 @@ pub(crate) mod tests {
     pub(crate) fn example() -> FitSummary {
         let times = vec![0.0, 0.5, 1.0, 1.5, 2.0];
         let observable = |output: &str, unit: &str, sigma: f64, data: Vec<f64>, model: Vec<f64>| {
-            let residuals = model.iter().zip(&data).map(|(m, d)| (m - d) / sigma).collect();
+            let residuals: Vec<f64> = model.iter().zip(&data).map(|(m, d)| (m - d) / sigma).collect();
             ObservableFit {
                 output: output.into(),
                 column: format!("{output}_meas"),
@@ -359,6 +362,7 @@ pub(crate) mod tests {
                 times: times.clone(),
                 rmse: rmse(&data, &model),
                 fit_percent: fit_percent(&data, &model),
+                whiteness: ljung_box(&residuals),
                 data,
                 model,
                 residuals,

@@ -91,7 +91,7 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
                 .zip(&prediction.values)
                 .map(|(obs, model)| {
                     let sigma = sigma_of(&obs.output, &obs.sigma);
-                    let residuals = obs.values.iter().zip(model).map(|(d, m)| (m - d) / sigma).collect();
+                    let residuals: Vec<f64> = obs.values.iter().zip(model).map(|(d, m)| (m - d) / sigma).collect();
                     ObservableFit {
                         output: obs.output.clone(),
                         column: obs.column.clone(),
@@ -101,9 +101,10 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
                         times: exp.times.clone(),
                         data: obs.values.clone(),
                         model: model.clone(),
-                        residuals,
                         rmse: super::rmse(&obs.values, model),
                         fit_percent: super::fit_percent(&obs.values, model),
+                        whiteness: super::ljung_box(&residuals),
+                        residuals,
                     }
                 })
                 .collect(),
