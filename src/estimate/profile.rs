@@ -11,7 +11,8 @@
 //! constraints with the held parameter moved to their right-hand side, losses, estimated noise
 //! scales, the warm-up twin), started from the previous point's solution, so that the path is
 //! followed continuously. Steps are in the optimiser's scale: a quarter of the parameter's
-//! standard error, doubled while the profile is flat, up to `MAX_POINTS` a side.
+//! standard error, doubled while the profile is flat, up to `MAX_POINTS` a side. The parameters
+//! are profiled in parallel.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -59,13 +60,20 @@ pub fn profile(
     fit: &Estimate,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<ParameterProfile>, EstimationError> {
-    let mut out = Vec::new();
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    // The parameters' profiles are independent: they run in parallel, each the same whatever the
+    // number of threads, and come back in parameter order.
     progress(0);
-    for k in 0..config.parameters.len() {
-        out.push(profile_one(model, config, fit, k)?);
-        progress(k + 1);
-    }
-    Ok(out)
+    let done = AtomicUsize::new(0);
+    (0..config.parameters.len())
+        .into_par_iter()
+        .map(|k| {
+            let profile = profile_one(model, config, fit, k);
+            progress(done.fetch_add(1, Ordering::SeqCst) + 1);
+            profile
+        })
+        .collect()
 }
 
 fn profile_one(model: &dyn ResidualModel, config: &EstimationConfig, fit: &Estimate, k: usize) -> Result<ParameterProfile, EstimationError> {
@@ -322,7 +330,7 @@ mod tests {
     /// y = A exp(-k t), k in log10 scale: for a held k the best A is the closed form
     /// sum(y e) / sum(e e), so the profile of k is known without any fit; its 95% ends, found
     /// here by bisection on that closed form, are what the profile must report. The interval
-    /// is asymmetric around k in natural units.
+    /// is asymmetric around k in natural units. And the numbers do not depend on the threads.
     #[test]
     fn exponential_decay_profile_matches_the_closed_form_profile() {
         let t: Vec<f64> = (0..30).map(|i| 0.2 * i as f64).collect();
@@ -361,7 +369,15 @@ mod tests {
             0.5 * (inside + outside)
         };
         let (lo, hi) = (end(k_hat, k_hat / 3.0), end(k_hat, k_hat * 3.0));
-        let pr = &profile(&model, &config, &fit, &|_| {}).unwrap()[1];
+        let profiles = profile(&model, &config, &fit, &|_| {}).unwrap();
+        // The parameters are profiled in parallel: one thread gives the same numbers, bit for bit.
+        let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+        let alone = one.install(|| profile(&model, &config, &fit, &|_| {}).unwrap());
+        let bits = |ps: &[ParameterProfile]| -> Vec<u64> {
+            ps.iter().flat_map(|p| p.points.iter().map(|q| q.objective.to_bits()).chain(p.ci95.iter().flatten().map(|v| v.to_bits()))).collect()
+        };
+        assert_eq!(bits(&profiles), bits(&alone));
+        let pr = &profiles[1];
         let se = fit.uncertainty.parameters[1].std_error;
         let [plo, phi] = pr.ci95;
         // Linear interpolation of the root of the rise between points a quarter to half a
