@@ -801,3 +801,62 @@ fn profile_writes_intervals_plots_and_json() {
     let missing = ident(&scratch.0, &["profile", "nowhere.toml"]);
     assert_failure(&missing, &["nowhere.toml"]);
 }
+
+/// `ident compare`: (1) the one-node nozzle against the two-node one on the two-node data: the
+/// true model is preferred by a margin that overflows a double (log10 given instead), and only
+/// the wrong model's residuals fail the whiteness test. (2) ex4 against ex4 with the shaft
+/// damping b estimated as well, on ex4's data (made with b at its default): the numbers in
+/// compare.json obey their definitions, AICc = AIC + 2k(k+1)/(n-k-1), delta and the Akaike
+/// weights from the AICcs, the evidence ratio exp(delta/2) of the runner-up, and the extra
+/// parameter, which the data do not need, lowers chi-square by less than the 2 AIC charges
+/// for it (chi-square with one degree of freedom exceeds 2 with probability 0.16), so the
+/// two-parameter model is preferred.
+#[test]
+fn compare_ranks_models_by_aicc_and_reports_the_evidence() {
+    let scratch = Scratch::new("compare");
+    let datasets = repo().join("datasets");
+    let text = |name: &str, from: &str| {
+        std::fs::read_to_string(repo().join("problems").join(from)).expect("problem")
+            .replace("../datasets", &datasets.display().to_string())
+            .replacen(&format!("name = \"{}\"", from.trim_end_matches(".toml")), &format!("name = \"{name}\""), 1)
+    };
+    let one = scratch.write("one.toml", &text("one-node", "ex3.toml").replace("ex3_firing.csv", "ex3-2node_firing.csv"));
+    let two = scratch.write("two.toml", &text("two-node", "ex3-2node.toml"));
+    let out = scratch.path("nozzle");
+    let run = ident(&scratch.0, &["compare", one.to_str().unwrap(), two.to_str().unwrap(), "--out", out.to_str().unwrap(), "--starts", "4", "--quiet"]);
+    assert_success(&run);
+    let doc: Value = serde_json::from_str(&scratch.read("nozzle/compare.json")).expect("compare.json");
+    assert_eq!(doc["preferred"], "two-node");
+    assert!(doc["evidence_ratio"].is_null() && doc["log10_evidence_ratio"].as_f64().is_some_and(|l| l > 1e3), "{doc}");
+    let white: Vec<bool> = doc["problems"].as_array().unwrap().iter().map(|p| p["white"].as_bool().unwrap()).collect();
+    assert_eq!(white, [false, true]);
+    assert!(scratch.read("nozzle/report.md").contains("compare_firing_T2_fit.svg"));
+
+    let base = text("ex4", "ex4.toml");
+    let with_b = base.replacen("name = \"ex4\"", "name = \"ex4-b\"", 1).replace(
+        "[[experiments]]",
+        "[[parameters]]\nname = \"b\"\ninitial = 0.2\nlower = 1e-3\nupper = 10.0\nscale = \"log\"\n\n[[experiments]]",
+    );
+    let a = scratch.write("ex4.toml", &base);
+    let b = scratch.write("ex4b.toml", &with_b);
+    let out = scratch.path("nested");
+    let run = ident(&scratch.0, &["compare", a.to_str().unwrap(), b.to_str().unwrap(), "--out", out.to_str().unwrap(), "--starts", "4", "--quiet"]);
+    assert_success(&run);
+    let doc: Value = serde_json::from_str(&scratch.read("nested/compare.json")).expect("compare.json");
+    let p = doc["problems"].as_array().unwrap();
+    let get = |i: usize, key: &str| p[i][key].as_f64().unwrap_or_else(|| panic!("{key}: {}", p[i]));
+    for i in 0..2 {
+        let (n, k) = (get(i, "n_data"), get(i, "n_params"));
+        assert!((get(i, "aicc") - (get(i, "aic") + 2.0 * k * (k + 1.0) / (n - k - 1.0))).abs() < 1e-9 * get(i, "aic").abs());
+    }
+    assert_eq!((get(0, "n_params"), get(1, "n_params")), (2.0, 3.0));
+    let (chi_a, chi_b) = (get(0, "objective"), get(1, "objective"));
+    assert!(chi_b <= chi_a + 1e-6 && chi_a - chi_b < 2.0, "chi-square {chi_a} -> {chi_b}");
+    assert_eq!(doc["preferred"], "ex4");
+    let delta = get(1, "aicc") - get(0, "aicc");
+    assert!((get(1, "delta") - delta).abs() < 1e-9 && get(0, "delta") == 0.0);
+    let ratio = doc["evidence_ratio"].as_f64().unwrap();
+    assert!((ratio - (0.5 * delta).exp()).abs() < 1e-9 * ratio, "{ratio}");
+    let (w0, w1) = (get(0, "akaike_weight"), get(1, "akaike_weight"));
+    assert!((w0 + w1 - 1.0).abs() < 1e-12 && (w0 / w1 - ratio).abs() < 1e-9 * ratio);
+}

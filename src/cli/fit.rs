@@ -10,15 +10,17 @@ use crate::report;
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The problem file
+    problem: std::path::PathBuf,
     #[command(flatten)]
-    fit: super::FitArgs,
+    fit: super::FitOptions,
     /// How the residuals are differentiated
     #[arg(long, value_parser = ["forward", "adjoint", "fd"])]
     gradient: Option<String>,
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
-    let problem = Problem::load(&args.fit.problem)?;
+    let problem = Problem::load(&args.problem)?;
     let overrides = Overrides {
         starts: args.fit.starts.map(|n| n as usize),
         seed: args.fit.seed,
@@ -31,7 +33,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             bar.set_position(done as u64);
         }
     };
-    let run = fit::fit(&problem, overrides, &progress).map_err(|e| super::fit_error(e, &args.fit.problem))?;
+    let run = fit::fit(&problem, overrides, &progress).map_err(|e| super::fit_error(e, &args.problem))?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
@@ -58,7 +60,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 /// The command line that reproduces the report (paths as the user gave them).
 fn command(args: &Args) -> String {
-    let mut c = format!("ident fit {}", args.fit.problem.display());
+    let mut c = format!("ident fit {}", args.problem.display());
     c.push_str(&args.fit.options());
     if let Some(g) = &args.gradient {
         c.push_str(&format!(" --gradient {g}"));

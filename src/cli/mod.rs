@@ -2,6 +2,7 @@
 //! failure into one line on stderr with exit status 1 (2 for wrong usage, from clap).
 
 mod check;
+mod compare;
 mod fit;
 mod models;
 mod profile;
@@ -33,6 +34,8 @@ enum Command {
     Check(check::Args),
     /// Profile likelihood of each estimated parameter, with its 95% likelihood-ratio interval
     Profile(profile::Args),
+    /// Fit several problems (different models of the same data) and rank them by AICc
+    Compare(compare::Args),
     /// List the built-in models, or describe one
     Models(models::Args),
 }
@@ -60,6 +63,7 @@ pub fn main() -> ExitCode {
         Command::Stiffness(a) => stiffness::run(a),
         Command::Check(a) => check::run(a),
         Command::Profile(a) => profile::run(a),
+        Command::Compare(a) => compare::run(a),
         Command::Models(a) => models::run(a),
     };
     match result {
@@ -94,12 +98,10 @@ fn show_progress(quiet: bool) -> bool {
     !quiet && std::io::stdout().is_terminal() && std::io::stderr().is_terminal()
 }
 
-/// The arguments of every command that fits a problem.
+/// The options of every command that fits.
 #[derive(clap::Args)]
-struct FitArgs {
-    /// The problem file
-    problem: PathBuf,
-    /// Output folder (default: the problem's [report] out, else reports/<name>)
+struct FitOptions {
+    /// Output folder (default: the problem's [report] out, else reports/<name>; compare: reports/compare)
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Number of multistart runs (default: the problem's [fit] starts)
@@ -113,7 +115,7 @@ struct FitArgs {
     quiet: bool,
 }
 
-impl FitArgs {
+impl FitOptions {
     /// The options as the reproduce line writes them (paths as the user gave them).
     fn options(&self) -> String {
         let mut c = String::new();

@@ -12,12 +12,14 @@ use crate::report;
 
 #[derive(clap::Args)]
 pub struct Args {
+    /// The problem file
+    problem: std::path::PathBuf,
     #[command(flatten)]
-    fit: super::FitArgs,
+    fit: super::FitOptions,
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
-    let problem = Problem::load(&args.fit.problem)?;
+    let problem = Problem::load(&args.problem)?;
     let overrides = Overrides { starts: args.fit.starts.map(|n| n as usize), seed: args.fit.seed, gradient: None };
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
     let n_params = problem.estimated().len();
@@ -36,7 +38,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             bar.set_position(done as u64);
         }
     };
-    let (run, profiles) = fit::profile(&problem, overrides, &fitting, &profiling).map_err(|e| super::fit_error(e, &args.fit.problem))?;
+    let (run, profiles) = fit::profile(&problem, overrides, &fitting, &profiling).map_err(|e| super::fit_error(e, &args.problem))?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
@@ -65,7 +67,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 /// The command line that reproduces the outputs (paths as the user gave them).
 fn command(args: &Args) -> String {
-    format!("ident profile {}{}", args.fit.problem.display(), args.fit.options())
+    format!("ident profile {}{}", args.problem.display(), args.fit.options())
 }
 
 fn sig(v: f64) -> String {

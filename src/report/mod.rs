@@ -12,6 +12,7 @@
 mod fit_json;
 pub mod goodness;
 mod markdown;
+pub mod compare;
 pub mod numbers;
 pub mod profile;
 mod plots;

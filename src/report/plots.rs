@@ -295,7 +295,7 @@ fn band(loss: &str) -> (f64, &'static str) {
 }
 
 /// (t, y) pairs where both are finite: skipped data cells are left out of a plot.
-fn finite_points(times: &[f64], values: &[f64]) -> Vec<(f64, f64)> {
+pub(super) fn finite_points(times: &[f64], values: &[f64]) -> Vec<(f64, f64)> {
     times.iter().zip(values).map(|(&t, &y)| (t, y)).filter(|(t, y)| t.is_finite() && y.is_finite()).collect()
 }
 
@@ -642,6 +642,54 @@ pub fn profile(c: &ProfileCurve<'_>) -> Result<String, String> {
         chart.draw_series(c.rise.iter().map(|&p| Circle::new(p, 3, BLUE_.filled()))).map_err(message)?;
         for &end in c.ends {
             chart.draw_series(LineSeries::new(vec![(end, y0), (end, y1)], RED_.stroke_width(1))).map_err(message)?;
+        }
+        legend(&mut chart, corner)
+    })
+}
+
+/// What an overlay plot of `ident compare` shows: optional data points and one series per
+/// compared problem, as lines (models) or points (residuals).
+pub struct Overlay<'a> {
+    pub title: String,
+    pub x_desc: String,
+    pub y_desc: String,
+    pub data: &'a [(f64, f64)],
+    pub series: &'a [(String, Vec<(f64, f64)>)],
+    pub as_points: bool,
+}
+
+const SERIES_COLOURS: [RGBColor; 5] = [RED_, GREEN_, ORANGE_, RGBColor(148, 103, 189), GREY_];
+
+/// The compared problems' models (or residuals) over one observable's data.
+pub fn overlay(o: &Overlay<'_>) -> Result<String, String> {
+    let all: Vec<(f64, f64)> = o.data.iter().copied().chain(o.series.iter().flat_map(|s| s.1.iter().copied())).collect();
+    let (x0, x1) = span(all.iter().map(|p| p.0));
+    let (y0, y1) = span(all.iter().map(|p| p.1));
+    let corner = quiet_corner(&all, (x0, x1), (y0, y1));
+    canvas(|root| {
+        let mut chart = axes(root, &o.title, (x0..x1, y0..y1), (&o.x_desc, &o.y_desc), (4, 4))?;
+        if !o.data.is_empty() {
+            chart
+                .draw_series(o.data.iter().map(|&p| Circle::new(p, 3, BLUE_.filled())))
+                .map_err(message)?
+                .label("data")
+                .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
+        }
+        for (i, (name, points)) in o.series.iter().enumerate() {
+            let colour = SERIES_COLOURS[i % SERIES_COLOURS.len()];
+            if o.as_points {
+                chart
+                    .draw_series(points.iter().map(|&p| Circle::new(p, 2, colour.filled())))
+                    .map_err(message)?
+                    .label(name.as_str())
+                    .legend(move |(x, y)| Circle::new((x, y), 3, colour.filled()));
+            } else {
+                chart
+                    .draw_series(LineSeries::new(points.iter().copied(), colour.stroke_width(2)))
+                    .map_err(message)?
+                    .label(name.as_str())
+                    .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
+            }
         }
         legend(&mut chart, corner)
     })
