@@ -137,7 +137,7 @@ fn bench() -> Result<(), String> {
         match &s.outcome {
             Ok(f) => println!(
                 "| {} | {start} | {:.6} | {} ({}) | {} |",
-                s.index, f.objective, f.iterations, f.warm_up.iterations, f.termination
+                s.index, f.objective, f.counters.iterations, f.warm_up.iterations, f.termination
             ),
             Err(msg) => println!("| {} | {start} | failed | | {msg} |", s.index),
         }

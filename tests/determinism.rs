@@ -30,7 +30,7 @@ fn fingerprint(run: &FitRun) -> Vec<(String, u64)> {
                 for (k, v) in f.p.iter().enumerate() {
                     push(format!("start {} p[{k}]", s.index), *v);
                 }
-                push(format!("start {} iterations", s.index), f.iterations as f64);
+                push(format!("start {} iterations", s.index), f.counters.iterations as f64);
             }
             Err(_) => push(format!("start {} failed", s.index), f64::NAN),
         }

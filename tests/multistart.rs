@@ -76,7 +76,7 @@ scale = "log""#;
     let best = run.estimate.best.objective;
     for (s, v) in run.estimate.starts.iter().zip(&summary.final_values) {
         let outcome = match &s.outcome {
-            Ok(f) => format!("objective {:.6e} at k {:.4e}, b {:.4e} ({}, {})", f.objective, f.p[0], f.p[1], f.termination, f.iterations),
+            Ok(f) => format!("objective {:.6e} at k {:.4e}, b {:.4e} ({}, {})", f.objective, f.p[0], f.p[1], f.termination, f.counters.iterations),
             Err(m) => format!("failed: {m}"),
         };
         eprintln!("start {:2} from k {:.4e}, b {:.4e}: {outcome}", s.index, s.start[0], s.start[1]);

@@ -48,8 +48,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
                     "{:<10} {:<10} expected {:>12}  got {:>12}  rel.err {:>10}  tol {:<14} {}",
                     problem.name,
                     expectation.name,
-                    sig(expectation.value),
-                    sig(g),
+                    super::sig(expectation.value),
+                    super::sig(g),
                     format!("{rel:.2e}"),
                     tol,
                     if ok { "ok" } else { "FAIL" }
@@ -88,8 +88,4 @@ fn shipped() -> Result<Vec<PathBuf>> {
         .collect();
     paths.sort();
     Ok(paths)
-}
-
-fn sig(v: f64) -> String {
-    crate::report::numbers::sig(v, 6)
 }

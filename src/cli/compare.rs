@@ -48,20 +48,20 @@ pub fn run(args: Args) -> Result<ExitCode> {
             println!(
                 "  {:<14} objective {:>12}  k {}  {} {:>12}  delta {:>8}  weight {:>6}{}",
                 f.problem,
-                sig(g.objective),
+                super::sig(g.objective),
                 g.n_params,
                 comparison.criterion,
-                sig(if comparison.criterion == "AICc" { g.aicc } else { g.aic }),
-                sig(comparison.delta[i]),
-                sig(comparison.weight[i]),
+                super::sig(if comparison.criterion == "AICc" { g.aicc } else { g.aic }),
+                super::sig(comparison.delta[i]),
+                super::sig(comparison.weight[i]),
                 if comparison.white[i] { "" } else { "  residuals not white" }
             );
         }
         let preferred = &fits[comparison.preferred].problem;
         let report = out.join("report.md");
         match (comparison.evidence_ratio, comparison.log10_evidence_ratio) {
-            (Some(e), _) if e.is_finite() => println!("preferred: {preferred}, {} times as likely as the runner-up; report in {}", sig(e), report.display()),
-            (_, Some(l)) => println!("preferred: {preferred}, 10^{} times as likely as the runner-up; report in {}", sig(l), report.display()),
+            (Some(e), _) if e.is_finite() => println!("preferred: {preferred}, {} times as likely as the runner-up; report in {}", super::sig(e), report.display()),
+            (_, Some(l)) => println!("preferred: {preferred}, 10^{} times as likely as the runner-up; report in {}", super::sig(l), report.display()),
             _ => println!("preferred: {preferred} (the only fit); report in {}", report.display()),
         }
     }
@@ -76,8 +76,4 @@ fn command(args: &Args) -> String {
     }
     c.push_str(&args.fit.options());
     c
-}
-
-fn sig(v: f64) -> String {
-    crate::report::numbers::sig(v, 6)
 }

@@ -46,14 +46,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
             println!(
                 "  {:<12} {:>14}  +- {:<11} 95% [{}, {}]{}",
                 p.name,
-                sig(p.estimate),
-                sig(p.std_error),
-                sig(p.ci95.0),
-                sig(p.ci95.1),
+                super::sig(p.estimate),
+                super::sig(p.std_error),
+                super::sig(p.ci95.0),
+                super::sig(p.ci95.1),
                 if p.at_bound { "  at bound" } else { "" }
             );
         }
-        println!("  objective {} ({}), report in {}", sig(summary.goodness.objective), summary.goodness.loss, out.join("report.md").display());
+        println!("  objective {} ({}), report in {}", super::sig(summary.goodness.objective), summary.goodness.loss, out.join("report.md").display());
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -66,8 +66,4 @@ fn command(args: &Args) -> String {
         c.push_str(&format!(" --gradient {g}"));
     }
     c
-}
-
-fn sig(v: f64) -> String {
-    crate::report::numbers::sig(v, 6)
 }

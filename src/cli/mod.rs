@@ -153,6 +153,11 @@ fn fit_error(e: crate::fit::FitError, problem: &std::path::Path) -> anyhow::Erro
     }
 }
 
+/// A number for the terminal summaries: six significant figures.
+fn sig(v: f64) -> String {
+    crate::report::numbers::sig(v, 6)
+}
+
 /// A path as the user wrote it relative to the current directory, for messages and reports.
 fn shown(path: &std::path::Path) -> String {
     path.display().to_string()

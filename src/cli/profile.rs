@@ -47,16 +47,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
     report::profile::write(&summary, &run.estimate.uncertainty, &profiles, &out)?;
     if !args.fit.quiet {
         println!("{}: profile likelihood, 95% likelihood-ratio intervals (Wald in brackets)", problem.name);
-        let end = |v: Option<f64>| v.map_or_else(|| "open".to_string(), sig);
+        let end = |v: Option<f64>| v.map_or_else(|| "open".to_string(), super::sig);
         for (pr, row) in profiles.iter().zip(&summary.estimated) {
             println!(
                 "  {:<12} {:>14}  [{}, {}]  (Wald [{}, {}]){}",
                 pr.name,
-                sig(pr.estimate),
+                super::sig(pr.estimate),
                 end(pr.ci95[0]),
                 end(pr.ci95[1]),
-                sig(row.ci95.0),
-                sig(row.ci95.1),
+                super::sig(row.ci95.0),
+                super::sig(row.ci95.1),
                 if pr.identifiable { "" } else { "  not identifiable" }
             );
         }
@@ -68,8 +68,4 @@ pub fn run(args: Args) -> Result<ExitCode> {
 /// The command line that reproduces the outputs (paths as the user gave them).
 fn command(args: &Args) -> String {
     format!("ident profile {}{}", args.problem.display(), args.fit.options())
-}
-
-fn sig(v: f64) -> String {
-    crate::report::numbers::sig(v, 6)
 }

@@ -218,23 +218,10 @@ pub struct LocalFit {
     /// Estimated noise scale of each group (1.0 for groups with fixed sigma).
     pub noise_scales: Vec<f64>,
     /// Both phases together; `warm_up` is the part on the warm-up twin.
-    pub iterations: u64,
-    pub residual_evaluations: u64,
-    pub jacobian_evaluations: u64,
+    pub counters: Counters,
     pub warm_up: Counters,
     pub termination: String,
     pub converged: bool,
-}
-
-impl LocalFit {
-    /// The run's counters (both phases).
-    pub fn counters(&self) -> Counters {
-        Counters {
-            iterations: self.iterations,
-            residual_evaluations: self.residual_evaluations,
-            jacobian_evaluations: self.jacobian_evaluations,
-        }
-    }
 }
 
 /// One start: where it began (natural units, after projection onto the constraints) and how it
@@ -427,7 +414,7 @@ pub fn estimate(
     };
     let (mut counters, mut warm_up_counters) = (Counters::default(), Counters::default());
     for f in fits() {
-        counters += f.counters();
+        counters += f.counters;
         warm_up_counters += f.warm_up;
     }
     let names: Vec<String> = config.parameters.iter().map(|q| q.name.clone()).collect();
@@ -679,16 +666,14 @@ fn run_start(
     // phase then begins at the start point. Its few evaluations are not in the LM counters (the
     // integrator's counters have them).
     let (start, spent) = match local_fit(twin, &warm_config, feasible, theta0.clone()) {
-        Ok(w) => (DVector::from_vec(w.theta.clone()), w.counters()),
+        Ok(w) => (DVector::from_vec(w.theta), w.counters),
         Err(_) => (theta0, Counters::default()),
     };
     // One budget for the start: the full phase gets what the warm-up left, and at least one
     // iteration, so that a start that spent it all still ends evaluated at full accuracy.
     let left = (config.max_iter as u64).saturating_sub(spent.iterations).max(1) as usize;
     let mut fit = local_fit(model, &EstimationConfig { max_iter: left, ..config.clone() }, feasible, start)?;
-    fit.iterations += spent.iterations;
-    fit.residual_evaluations += spent.residual_evaluations;
-    fit.jacobian_evaluations += spent.jacobian_evaluations;
+    fit.counters += spent;
     fit.warm_up = spent;
     Ok(fit)
 }
@@ -889,9 +874,7 @@ fn finish(
         gradient: gradient.as_slice().to_vec(),
         jacobian: j,
         noise_scales,
-        iterations: counters.iterations,
-        residual_evaluations: counters.residual_evaluations,
-        jacobian_evaluations: counters.jacobian_evaluations,
+        counters,
         warm_up: Counters::default(),
         termination,
         converged,
@@ -1479,8 +1462,8 @@ mod tests {
                     let f = s.outcome.as_ref().unwrap();
                     let mut v: Vec<u64> = f.p.iter().map(|x| x.to_bits()).collect();
                     v.push(f.objective.to_bits());
-                    v.push(f.iterations);
-                    v.push(f.residual_evaluations);
+                    v.push(f.counters.iterations);
+                    v.push(f.counters.residual_evaluations);
                     v.extend(s.start.iter().map(|x| x.to_bits()));
                     v
                 })

@@ -287,24 +287,30 @@ mod tests {
         (x - x.floor()) - 0.5
     }
 
+    /// y = a + b t, 40 samples with sigma 0.1: the residual model and the sample times.
+    fn line() -> (Closure, Vec<f64>) {
+        let t: Vec<f64> = (0..40).map(|i| 0.25 * i as f64).collect();
+        let y: Vec<f64> = t.iter().enumerate().map(|(i, t)| 1.5 - 0.7 * t + 0.3 * noise(i)).collect();
+        let s = 0.1;
+        let tt = t.clone();
+        let model = Closure {
+            np: 2,
+            nr: t.len(),
+            f: Box::new(move |p: &[f64]| {
+                let r = tt.iter().zip(&y).map(|(t, y)| (p[0] + p[1] * t - y) / s).collect();
+                let j = DMatrix::from_fn(tt.len(), 2, |i, c| if c == 0 { 1.0 / s } else { tt[i] / s });
+                (r, j)
+            }),
+        };
+        (model, t)
+    }
+
     /// y = a + b t: -2 ln L is exactly quadratic in (a, b), so the profile of a is the quadratic
     /// of its marginal variance and the likelihood-ratio interval is the Wald interval,
     /// a +- sqrt(3.841) SE, to roundoff.
     #[test]
     fn linear_model_profile_interval_is_the_wald_interval() {
-        let t: Vec<f64> = (0..40).map(|i| 0.25 * i as f64).collect();
-        let y: Vec<f64> = t.iter().enumerate().map(|(i, t)| 1.5 - 0.7 * t + 0.3 * noise(i)).collect();
-        let s = 0.1;
-        let (tt, yy) = (t.clone(), y.clone());
-        let model = Closure {
-            np: 2,
-            nr: t.len(),
-            f: Box::new(move |p: &[f64]| {
-                let r = tt.iter().zip(&yy).map(|(t, y)| (p[0] + p[1] * t - y) / s).collect();
-                let j = DMatrix::from_fn(tt.len(), 2, |i, c| if c == 0 { 1.0 / s } else { tt[i] / s });
-                (r, j)
-            }),
-        };
+        let (model, t) = line();
         let config = EstimationConfig::new(
             vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
             t.len(),
@@ -396,19 +402,7 @@ mod tests {
     /// ends on the bound, the upper side is open from the start, the lower side still crosses.
     #[test]
     fn an_estimate_on_its_bound_has_an_open_side() {
-        let t: Vec<f64> = (0..40).map(|i| 0.25 * i as f64).collect();
-        let y: Vec<f64> = t.iter().enumerate().map(|(i, t)| 1.5 - 0.7 * t + 0.3 * noise(i)).collect();
-        let s = 0.1;
-        let (tt, yy) = (t.clone(), y.clone());
-        let model = Closure {
-            np: 2,
-            nr: t.len(),
-            f: Box::new(move |p: &[f64]| {
-                let r = tt.iter().zip(&yy).map(|(t, y)| (p[0] + p[1] * t - y) / s).collect();
-                let j = DMatrix::from_fn(tt.len(), 2, |i, c| if c == 0 { 1.0 / s } else { tt[i] / s });
-                (r, j)
-            }),
-        };
+        let (model, t) = line();
         let config = EstimationConfig::new(
             vec![space("a", 0.0, -10.0, 1.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
             t.len(),

@@ -250,18 +250,10 @@ impl<'a> ProblemResiduals<'a> {
         let rtol = (WARM_UP_FACTOR * self.options.rtol).min(WARM_UP_RTOL);
         if rtol > self.options.rtol {
             let factor = rtol / self.options.rtol;
-            let options = SolverOptions { rtol, atol: self.options.atol * factor, ..self.options };
-            self.warm_up = Some(Box::new(ProblemResiduals {
-                problem: self.problem,
-                layout: self.layout.clone(),
-                methods: self.methods.clone(),
-                options,
-                slots: self.slots.clone(),
-                differentiation: self.differentiation,
-                interpolate_stiff: self.interpolate_stiff.clone(),
-                work: std::sync::Mutex::new(Stats::default()),
-                warm_up: None,
-            }));
+            let mut twin = ProblemResiduals::new(self.problem, self.methods.clone(), self.differentiation)
+                .interpolating_stiff(self.interpolate_stiff.clone());
+            twin.options = SolverOptions { rtol, atol: self.options.atol * factor, ..self.options };
+            self.warm_up = Some(Box::new(twin));
         }
         self
     }

@@ -14,24 +14,32 @@ use crate::model::{Model, Sparsity};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Singular;
 
+/// Partial pivoting: the position of the first entry of largest magnitude in a column's
+/// candidates, or `Singular` when that magnitude is zero or not finite.
+fn pivot(candidates: impl Iterator<Item = f64>) -> Result<usize, Singular> {
+    let mut candidates = candidates.enumerate();
+    let Some((_, first)) = candidates.next() else { return Err(Singular) };
+    let (mut p, mut largest) = (0, first.abs());
+    for (i, v) in candidates {
+        if v.abs() > largest {
+            largest = v.abs();
+            p = i;
+        }
+    }
+    // `!(x > 0)` also catches NaN (a NaN diagonal wins no comparison and stays), which `x == 0`
+    // would let through.
+    if !(largest > 0.0) || !largest.is_finite() {
+        return Err(Singular);
+    }
+    Ok(p)
+}
+
 /// Factors the row-major `n x n` matrix `a` in place (L unit lower, U upper) with partial
 /// pivoting; `pivots[k]` is the row swapped with row k at step k. U's diagonal is stored as its
 /// reciprocals: the solves, many per factorisation, then multiply instead of divide.
 pub fn dense_lu_factor(a: &mut [f64], n: usize, pivots: &mut [usize]) -> Result<(), Singular> {
     for k in 0..n {
-        let mut p = k;
-        let mut largest = a[k * n + k].abs();
-        for i in k + 1..n {
-            let v = a[i * n + k].abs();
-            if v > largest {
-                largest = v;
-                p = i;
-            }
-        }
-        // `!(x > 0)` also catches NaN, which `x == 0` would let through.
-        if !(largest > 0.0) || !largest.is_finite() {
-            return Err(Singular);
-        }
+        let p = k + pivot((k..n).map(|i| a[i * n + k]))?;
         pivots[k] = p;
         if p != k {
             for j in 0..n {
@@ -106,18 +114,7 @@ pub fn band_lu_factor(ab: &mut [f64], shape: BandShape, pivots: &mut [usize]) ->
     for k in 0..n {
         let last_row = (k + kl).min(n - 1);
         let last_col = (k + ku + kl).min(n - 1);
-        let mut p = k;
-        let mut largest = ab[shape.index(k, k)].abs();
-        for i in k + 1..=last_row {
-            let v = ab[shape.index(i, k)].abs();
-            if v > largest {
-                largest = v;
-                p = i;
-            }
-        }
-        if !(largest > 0.0) || !largest.is_finite() {
-            return Err(Singular);
-        }
+        let p = k + pivot((k..=last_row).map(|i| ab[shape.index(i, k)]))?;
         pivots[k] = p;
         if p != k {
             // Row p (p <= k + kl) has storage for columns up to p + ku + kl >= last_col, and down
@@ -351,18 +348,7 @@ fn small_inverse(m: &[f64], n: usize, inverse: &mut [f64]) -> Result<(), Singula
         row[SMALL_INVERSE + i] = 1.0;
     }
     for k in 0..n {
-        let mut p = k;
-        let mut largest = a[k][k].abs();
-        for (i, row) in a.iter().enumerate().take(n).skip(k + 1) {
-            if row[k].abs() > largest {
-                largest = row[k].abs();
-                p = i;
-            }
-        }
-        // `!(x > 0)` also catches NaN, as in `dense_lu_factor`.
-        if !(largest > 0.0) || !largest.is_finite() {
-            return Err(Singular);
-        }
+        let p = k + pivot(a[k..n].iter().map(|row| row[k]))?;
         a.swap(k, p);
         let scale = 1.0 / a[k][k];
         a[k].iter_mut().for_each(|v| *v *= scale);

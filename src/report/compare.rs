@@ -55,8 +55,9 @@ pub fn rank(fits: &[FitSummary]) -> Comparison {
         f.experiments.iter().flat_map(|e| e.observables.iter().map(move |o| (e.data_file.clone(), o.column.clone()))).collect()
     };
     if let Some(first) = fits.first() {
+        let first_data = data(first);
         for f in &fits[1..] {
-            if f.goodness.n_data != first.goodness.n_data || data(f) != data(first) {
+            if f.goodness.n_data != first.goodness.n_data || data(f) != first_data {
                 warnings.push(format!(
                     "{} and {} are not fitted to the same data ({} and {} points): their criteria do not compare",
                     first.problem, f.problem, first.goodness.n_data, f.goodness.n_data
@@ -118,7 +119,7 @@ fn finite(v: f64) -> Option<f64> {
 
 /// Writes `compare.json`, `report.md` and the overlay plots into `dir`.
 pub fn write(fits: &[FitSummary], c: &Comparison, command: &str, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })?;
+    super::create_dir(dir)?;
     let mut written = Vec::new();
     let json = Json {
         problems: fits

@@ -321,7 +321,7 @@ impl FitSummary {
 /// missing) and returns the files written.
 pub fn write_fit(summary: &FitSummary, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     summary.check()?;
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })?;
+    create_dir(dir)?;
     let mut written = Vec::new();
 
     let plots = plots::plan(summary);
@@ -335,6 +335,11 @@ pub fn write_fit(summary: &FitSummary, dir: &Path) -> Result<Vec<PathBuf>, Repor
     residuals_csv::write(summary, &csv)?;
     written.push(csv);
     Ok(written)
+}
+
+/// Creates the output folder `dir` (and its parents).
+fn create_dir(dir: &Path) -> Result<(), ReportError> {
+    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })
 }
 
 fn write_text(dir: &Path, name: &str, text: &str) -> Result<PathBuf, ReportError> {

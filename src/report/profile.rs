@@ -38,7 +38,7 @@ struct JsonParameter<'a> {
 
 /// Writes `profile.json`, `profile.md` and `profile_<name>.svg` into `dir`.
 pub fn write(summary: &FitSummary, uncertainty: &Uncertainty, profiles: &[ParameterProfile], dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })?;
+    super::create_dir(dir)?;
     let mut written = Vec::new();
     let mut files = Vec::new();
     for (k, pr) in profiles.iter().enumerate() {
@@ -47,9 +47,9 @@ pub fn write(summary: &FitSummary, uncertainty: &Uncertainty, profiles: &[Parame
         let minimum = pr.points.iter().map(|p| p.minus_two_log_likelihood).fold(f64::INFINITY, f64::min);
         let rise: Vec<(f64, f64)> = pr.points.iter().map(|p| (p.value, p.minus_two_log_likelihood - minimum)).collect();
         let theta = |v: f64| if row.scale == Scale::Log { v.log10() } else { v };
+        let (lo, hi) = (rise[0].0, rise[rise.len() - 1].0);
         let wald: Vec<(f64, f64)> = (0..=200)
             .map(|i| {
-                let (lo, hi) = (rise[0].0, rise[rise.len() - 1].0);
                 let v = lo + (hi - lo) * i as f64 / 200.0;
                 (v, ((theta(v) - u.theta) / u.std_error_theta).powi(2))
             })
