@@ -191,6 +191,39 @@ pub trait Model: Send + Sync {
     /// `dy = h_x vx + h_p vp`, exact; also writes y.
     fn outputs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], y: &mut [f64], dy: &mut [f64]);
 
+    /// The transposed products of the adjoint at (t, x, p), exact, accumulated:
+    /// `gx += f_x^T lambda` (n_states values) and `gp += f_p^T lambda` (n_parameters values).
+    /// The adjoint gradient calls this at every stage of every step on its way back, so a model
+    /// should make its cost independent of the number of parameters (reverse mode, or a colouring
+    /// of f_p by the rows each parameter touches). The default builds both Jacobians, which
+    /// costs one directional derivative per state and per parameter.
+    fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+        self.jacobian_x(t, x, p, &mut |i, j, v| gx[j] += v * lambda[i]);
+        self.jacobian_p(t, x, p, &mut |i, k, v| gp[k] += v * lambda[i]);
+    }
+
+    /// `gx += h_x^T mu` and `gp += h_p^T mu`, exact and accumulated, for `mu` over every output
+    /// (states first). The default takes one `outputs_jvp` per state and per parameter, skipped
+    /// when `mu` is zero beyond the states (observing states only costs nothing).
+    fn outputs_vjp(&self, t: f64, x: &[f64], p: &[f64], mu: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+        let n = x.len();
+        for (g, m) in gx.iter_mut().zip(&mu[..n]) {
+            *g += m;
+        }
+        if mu[n..].iter().all(|&m| m == 0.0) {
+            return;
+        }
+        let no = mu.len();
+        let (mut y, mut dy) = (vec![0.0; no], vec![0.0; no]);
+        let (mut vx, mut vp) = (vec![0.0; n], vec![0.0; p.len()]);
+        for k in 0..n + p.len() {
+            if k < n { vx[k] = 1.0 } else { vp[k - n] = 1.0 }
+            self.outputs_jvp(t, x, p, &vx, &vp, &mut y, &mut dy);
+            let product: f64 = dy[n..].iter().zip(&mu[n..]).map(|(d, m)| d * m).sum();
+            if k < n { gx[k] += product; vx[k] = 0.0 } else { gp[k - n] += product; vp[k - n] = 0.0 }
+        }
+    }
+
     fn sparsity(&self) -> Sparsity {
         Sparsity::Dense
     }
