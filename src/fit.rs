@@ -102,39 +102,8 @@ fn fit_then<T>(
         GradientKind::Fd => Differentiation::FiniteDifferences,
         GradientKind::Adjoint => return Err(FitError::AdjointUnavailable),
     };
-    let estimated = problem.estimated();
-    if estimated.is_empty() {
-        return Err(FitError::NothingToFit);
-    }
-
-    // The stiffness analysis at the initial values decides "auto" and goes into the report.
-    let layout = Layout::new(problem);
-    let initial: Vec<f64> = estimated.iter().map(|p| p.initial).collect();
-    let mut methods = Vec::new();
-    let mut analyses = Vec::new();
-    for exp in &problem.experiments {
-        let (p, x0) = layout.apply(exp, &initial);
-        let analysis = objective::analyse(problem, exp, &p, &x0)
-            .map_err(|source| FitError::Stiffness { experiment: exp.name.clone(), source })?;
-        methods.push(match problem.solver.integrator {
-            IntegratorChoice::Auto => analysis.integrator,
-            IntegratorChoice::Method(m) => m,
-        });
-        analyses.push(analysis);
-    }
-
-    let interpolate_stiff = problem
-        .experiments
-        .iter()
-        .zip(&analyses)
-        .map(|(exp, a)| {
-            let (p, x0) = layout.apply(exp, &initial);
-            objective::observes_only_slow_states(exp, &p, &x0, a.h_accuracy)
-        })
-        .collect();
-    let residual_model = ProblemResiduals::new(problem, methods.clone(), differentiation)
-        .interpolating_stiff(interpolate_stiff)
-        .with_warm_up();
+    let (residual_model, methods, analyses) = residuals(problem, differentiation)?;
+    let residual_model = residual_model.with_warm_up();
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
     let seed = overrides.seed.unwrap_or(problem.fit.seed);
     let config = configuration(problem, &residual_model, starts, seed);
@@ -166,8 +135,44 @@ fn fit_then<T>(
     Ok((run, then))
 }
 
+/// The problem's residuals as the estimator sees them, with each experiment's integrator: the
+/// problem's choice, or for "auto" the stiffness analysis at the initial values (which also goes
+/// into the report).
+pub fn residuals(problem: &Problem, differentiation: Differentiation) -> Result<(ProblemResiduals<'_>, Vec<Method>, Vec<StiffnessAnalysis>), FitError> {
+    let estimated = problem.estimated();
+    if estimated.is_empty() {
+        return Err(FitError::NothingToFit);
+    }
+    let layout = Layout::new(problem);
+    let initial: Vec<f64> = estimated.iter().map(|p| p.initial).collect();
+    let mut methods = Vec::new();
+    let mut analyses = Vec::new();
+    for exp in &problem.experiments {
+        let (p, x0) = layout.apply(exp, &initial);
+        let analysis = objective::analyse(problem, exp, &p, &x0)
+            .map_err(|source| FitError::Stiffness { experiment: exp.name.clone(), source })?;
+        methods.push(match problem.solver.integrator {
+            IntegratorChoice::Auto => analysis.integrator,
+            IntegratorChoice::Method(m) => m,
+        });
+        analyses.push(analysis);
+    }
+
+    let interpolate_stiff = problem
+        .experiments
+        .iter()
+        .zip(&analyses)
+        .map(|(exp, a)| {
+            let (p, x0) = layout.apply(exp, &initial);
+            objective::observes_only_slow_states(exp, &p, &x0, a.h_accuracy)
+        })
+        .collect();
+    let model = ProblemResiduals::new(problem, methods.clone(), differentiation).interpolating_stiff(interpolate_stiff);
+    Ok((model, methods, analyses))
+}
+
 /// The estimator's view of the problem: parameter spaces, constraints, loss, noise groups.
-fn configuration(problem: &Problem, residuals: &ProblemResiduals, starts: usize, seed: u64) -> EstimationConfig {
+pub fn configuration(problem: &Problem, residuals: &ProblemResiduals, starts: usize, seed: u64) -> EstimationConfig {
     let estimated = problem.estimated();
     let parameters: Vec<ParameterSpace> = estimated
         .iter()

@@ -9,6 +9,7 @@ pub mod objective;
 pub mod cli;
 pub mod estimate;
 pub mod fit;
+pub mod gradcheck;
 pub mod ode;
 pub mod problem;
 pub mod report;

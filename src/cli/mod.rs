@@ -4,6 +4,7 @@
 mod check;
 mod compare;
 mod fit;
+mod gradcheck;
 mod models;
 mod profile;
 mod simulate;
@@ -30,6 +31,8 @@ enum Command {
     Simulate(simulate::Args),
     /// Jacobian eigenvalues, stiffness ratio and the integrator it would pick, with the reason
     Stiffness(stiffness::Args),
+    /// The objective's gradient by forward sensitivities, the adjoint and finite differences
+    Gradcheck(gradcheck::Args),
     /// Fit every problem with [expect] (or those named) and compare the estimates
     Check(check::Args),
     /// Profile likelihood of each estimated parameter, with its 95% likelihood-ratio interval
@@ -61,6 +64,7 @@ pub fn main() -> ExitCode {
         Command::Fit(a) => fit::run(a),
         Command::Simulate(a) => simulate::run(a),
         Command::Stiffness(a) => stiffness::run(a),
+        Command::Gradcheck(a) => gradcheck::run(a),
         Command::Check(a) => check::run(a),
         Command::Profile(a) => profile::run(a),
         Command::Compare(a) => compare::run(a),

@@ -10,6 +10,7 @@
 //!   products and Jacobians from them by seeding dual numbers (forward-mode AD).
 
 mod catalogue;
+pub mod reverse;
 pub mod dc_motor;
 pub mod dc_motor_drive;
 pub mod hydraulic_loop;
@@ -25,6 +26,7 @@ use std::collections::BTreeMap;
 
 use nalgebra::{Const, SVector, U1};
 use num_dual::{Derivative, Dual64, DualNum, DualSVec64};
+use reverse::Rev;
 
 /// Errors in building a model from a kind, options and constants.
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
@@ -149,6 +151,16 @@ pub enum Sparsity {
     Banded { lower: usize, upper: usize },
 }
 
+impl Sparsity {
+    /// The structure of J^T.
+    pub fn transposed(self) -> Sparsity {
+        match self {
+            Sparsity::Dense => Sparsity::Dense,
+            Sparsity::Banded { lower, upper } => Sparsity::Banded { lower: upper, upper: lower },
+        }
+    }
+}
+
 /// The interface every model offers to the rest of `ident`. Object-safe, so built-in models and
 /// models defined at run time are used alike (`Box<dyn Model>`).
 ///
@@ -196,10 +208,15 @@ pub trait Model: Send + Sync {
     /// The adjoint gradient calls this at every stage of every step on its way back, so a model
     /// should make its cost independent of the number of parameters (reverse mode, or a colouring
     /// of f_p by the rows each parameter touches). The default builds both Jacobians, which
-    /// costs one directional derivative per state and per parameter.
+    /// costs one directional derivative per state and per parameter. An empty `gx` or `gp` asks
+    /// for the other product alone.
     fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
-        self.jacobian_x(t, x, p, &mut |i, j, v| gx[j] += v * lambda[i]);
-        self.jacobian_p(t, x, p, &mut |i, k, v| gp[k] += v * lambda[i]);
+        if !gx.is_empty() {
+            self.jacobian_x(t, x, p, &mut |i, j, v| gx[j] += v * lambda[i]);
+        }
+        if !gp.is_empty() {
+            self.jacobian_p(t, x, p, &mut |i, k, v| gp[k] += v * lambda[i]);
+        }
     }
 
     /// `gx += h_x^T mu` and `gp += h_p^T mu`, exact and accumulated, for `mu` over every output
@@ -254,7 +271,8 @@ pub trait Equations: Send + Sync + 'static {
     }
 }
 
-/// Adapter: any [`Equations`] is a [`Model`], with derivatives by forward-mode AD.
+/// Adapter: any [`Equations`] is a [`Model`], with derivatives by forward-mode AD (dual
+/// numbers) and the adjoint's transposed products by reverse mode ([`reverse`]).
 pub struct BuiltIn<E: Equations>(pub E);
 
 impl<E: Equations> BuiltIn<E> {
@@ -443,6 +461,56 @@ impl<E: Equations> Model for BuiltIn<E> {
                 dy[n + i] = o.eps;
             }
         })
+    }
+
+    fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+        let n = x.len();
+        let values: Vec<f64> = x.iter().chain(p).copied().collect();
+        let mut g = vec![0.0; values.len()];
+        reverse::gradient(
+            &values,
+            |v| {
+                let (xr, pr) = v.split_at(n);
+                let mut out = vec![Rev::constant(0.0); n];
+                self.0.rhs(t, xr, pr, &mut out);
+                out.into_iter().zip(lambda.iter().copied()).collect()
+            },
+            &mut g,
+        );
+        for (a, b) in gx.iter_mut().zip(&g[..n]) {
+            *a += b;
+        }
+        for (a, b) in gp.iter_mut().zip(&g[n..]) {
+            *a += b;
+        }
+    }
+
+    fn outputs_vjp(&self, t: f64, x: &[f64], p: &[f64], mu: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+        let n = x.len();
+        for (g, m) in gx.iter_mut().zip(&mu[..n]) {
+            *g += m;
+        }
+        if mu[n..].iter().all(|&m| m == 0.0) {
+            return;
+        }
+        let values: Vec<f64> = x.iter().chain(p).copied().collect();
+        let mut g = vec![0.0; values.len()];
+        reverse::gradient(
+            &values,
+            |v| {
+                let (xr, pr) = v.split_at(n);
+                let mut out = vec![Rev::constant(0.0); mu.len() - n];
+                self.0.outputs(t, xr, pr, &mut out);
+                out.into_iter().zip(mu[n..].iter().copied()).collect()
+            },
+            &mut g,
+        );
+        for (a, b) in gx.iter_mut().zip(&g[..n]) {
+            *a += b;
+        }
+        for (a, b) in gp.iter_mut().zip(&g[n..]) {
+            *a += b;
+        }
     }
 
     fn sparsity(&self) -> Sparsity {

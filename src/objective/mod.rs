@@ -336,6 +336,81 @@ impl<'a> ProblemResiduals<'a> {
     }
 }
 
+impl ProblemResiduals<'_> {
+    /// The residuals at `theta` and the transposed product `J^T w`, where the weights
+    /// `w = weights(r)` (one per residual: dPhi/dr_i of the caller's objective Phi) are chosen
+    /// from the residuals themselves. One plain forward solve per experiment, keeping its steps,
+    /// and one adjoint sweep back (`ode::adjoint`): the cost does not grow with the number of
+    /// parameters.
+    pub fn residuals_and_adjoint(&self, theta: &[f64], weights: &mut dyn FnMut(&[f64]) -> Vec<f64>) -> Result<(Vec<f64>, Vec<f64>), String> {
+        let mut runs = Vec::with_capacity(self.problem.experiments.len());
+        let mut predictions = Vec::with_capacity(self.problem.experiments.len());
+        for ((exp, &method), &interpolate_stiff) in self.problem.experiments.iter().zip(&self.methods).zip(&self.interpolate_stiff) {
+            let (p, x0) = self.layout.apply(exp, theta);
+            let options = SolverOptions { interpolate_stiff, ..self.options };
+            let problem = OdeProblem { model: exp.model.as_ref(), p: &p, t0: exp.t0, x0: &x0, t_out: &exp.times, sensitivities: None };
+            let result = ode::simulate_for_adjoint(&problem, method, &options);
+            let mut work = self.work.lock().unwrap_or_else(|e| e.into_inner());
+            let (trajectory, tape) = match result {
+                Ok(run) => run,
+                Err(e) => {
+                    *work += e.stats;
+                    return Err(format!("experiment \"{}\": {e}", exp.name));
+                }
+            };
+            *work += trajectory.stats;
+            predictions.push(observe(exp, &p, &trajectory));
+            runs.push((p, trajectory, tape));
+        }
+        let r = self.residuals(&predictions);
+        let w = weights(&r);
+        // mu[e][k * n_out + output]: dPhi/dy of each experiment's outputs at its samples.
+        let mut mu: Vec<Vec<f64>> =
+            self.problem.experiments.iter().map(|e| vec![0.0; e.times.len() * e.model.info().n_outputs()]).collect();
+        for (s, wi) in self.slots.iter().zip(&w) {
+            let exp = &self.problem.experiments[s.experiment];
+            let obs = &exp.observables[s.observable];
+            let n_out = exp.model.info().n_outputs();
+            mu[s.experiment][s.sample * n_out + obs.output_index] += wi / fixed_sigma(&obs.sigma);
+        }
+        let mut gradient = vec![0.0; theta.len()];
+        for ((exp, (p, trajectory, tape)), mu) in self.problem.experiments.iter().zip(&runs).zip(&mu) {
+            let back = ode::adjoint::gradient(tape, exp.model.as_ref(), p, &exp.times, &trajectory.states, mu);
+            let mut work = self.work.lock().unwrap_or_else(|e| e.into_inner());
+            let back = match back {
+                Ok(b) => b,
+                Err(e) => {
+                    *work += e.stats;
+                    return Err(format!("experiment \"{}\": adjoint: {e}", exp.name));
+                }
+            };
+            *work += back.stats;
+            for (g, target) in gradient.iter_mut().zip(&self.layout.targets) {
+                *g += match *target {
+                    Target::Parameter(i) => back.p[i],
+                    Target::InitialState(i) if !exp.x0_own[i] => back.x0[i],
+                    Target::InitialState(_) => 0.0,
+                };
+            }
+        }
+        Ok((r, gradient))
+    }
+}
+
+/// The observables of `exp` at its sample times from a trajectory without sensitivities.
+fn observe(exp: &Experiment, p: &[f64], trajectory: &ode::Trajectory) -> Prediction {
+    let model = exp.model.as_ref();
+    let mut y = vec![0.0; model.info().n_outputs()];
+    let mut values = vec![vec![0.0; exp.times.len()]; exp.observables.len()];
+    for (k, &t) in exp.times.iter().enumerate() {
+        model.outputs(t, trajectory.state(k), p, &mut y);
+        for (o, obs) in exp.observables.iter().enumerate() {
+            values[o][k] = y[obs.output_index];
+        }
+    }
+    Prediction { values, sensitivities: Vec::new(), stats: trajectory.stats }
+}
+
 impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
     fn n_params(&self) -> usize {
         self.layout.targets.len()

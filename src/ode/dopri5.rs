@@ -18,13 +18,13 @@ use super::sample_output::SampleOutput;
 use super::step_size::{initial_step, too_small};
 use super::{FailureReason, SolverOptions};
 
-const STAGES: usize = 7;
+pub(super) const STAGES: usize = 7;
 
 /// Nodes c_i.
-const C: [f64; STAGES] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+pub(super) const C: [f64; STAGES] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 
 /// Coefficients a_ij (row 7 is b: FSAL).
-const A: [[f64; STAGES]; STAGES] = [
+pub(super) const A: [[f64; STAGES]; STAGES] = [
     [0.0; 7],
     [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -75,7 +75,7 @@ const MAX_NONFINITE: usize = 20;
 /// it as `y + theta (ydiff + (1-theta) (bspl + theta (ydiff - h k7 - bspl + (1-theta) h sum d_i
 /// k_i)))` with `ydiff = h sum b_i k_i`, `bspl = h k1 - ydiff`; expanding in powers of theta
 /// gives these rows.
-fn dense_weights() -> [[f64; STAGES]; 4] {
+pub(super) fn dense_weights() -> [[f64; STAGES]; 4] {
     let mut p = [[0.0; STAGES]; 4];
     for i in 0..STAGES {
         let e1 = if i == 0 { 1.0 } else { 0.0 };
@@ -125,6 +125,7 @@ pub fn integrate(
         let mut err_old: f64 = 1e-4;
         let mut rejected_last = false;
         let mut nonfinite_run = 0;
+        let mut segment_start = true;
 
         while t < t_end {
             if sys.stats.steps + sys.stats.rejected_steps >= options.max_steps {
@@ -208,6 +209,8 @@ pub fn integrate(
                         }
                     }
                 }
+                out.record_stages(t, t_new, h, segment_start, y, &k);
+                segment_start = false;
                 out.record_step(t, t_new, h, &coeffs, &y_new, &mut scratch);
                 y.copy_from_slice(&y_new);
                 // FSAL: k7 = f(t_new, y_new) is the next step's k1.

@@ -41,7 +41,7 @@ use super::step_size::{initial_step, too_small};
 use super::{FailureReason, SolverOptions};
 use crate::model::Sparsity;
 
-const STAGES: usize = 7;
+pub(super) const STAGES: usize = 7;
 
 /// Butcher tableau with an embedded method.
 pub struct Tableau {
@@ -448,18 +448,14 @@ impl Stepper {
         }
         // Quintic Hermite through (-r, 0, 1) with r = h_prev / h, when r is moderate; the 4x4
         // system for a2..a5 grows ill-conditioned (powers r^5) for a very unequal step.
-        let quintic = match self.prev {
-            Some((_, hp)) => {
-                let r = hp / h;
-                match self.quintic {
-                    Some(cached) if cached.1 == r => Some(cached),
-                    _ if (0.2..=5.0).contains(&r) => {
-                        self.quintic = Some(hermite_quintic_inverse(r));
-                        self.quintic
-                    }
-                    _ => None,
+        let quintic = match quintic_ratio(self.prev.map(|(_, hp)| hp), h) {
+            Some(r) => match self.quintic {
+                Some(cached) if cached.1 == r => Some(cached),
+                _ => {
+                    self.quintic = Some(hermite_quintic_inverse(r));
+                    self.quintic
                 }
-            }
+            },
             None => None,
         };
         for i in 0..len {
@@ -497,10 +493,18 @@ impl Stepper {
     }
 }
 
+/// The step ratio r = h_prev / h when a step's interpolant is the quintic Hermite through the
+/// previous step's start as well (a previous step in the segment, r moderate), else None (the
+/// cubic). The adjoint replays this rule.
+pub fn quintic_ratio(h_prev: Option<f64>, h: f64) -> Option<f64> {
+    let r = h_prev? / h;
+    (0.2..=5.0).contains(&r).then_some(r)
+}
+
 /// The inverse of the matrix mapping (a2, a3, a4, a5) of `P(theta) = sum a_k theta^k` to
 /// (P(1), P'(1), P(-r), P'(-r)) once a0, a1 are fixed: rows `theta^k` and `k theta^(k-1)` at
 /// theta = 1 and -r. Gauss-Jordan with partial pivoting on a 4x4; returns (inverse, r).
-fn hermite_quintic_inverse(r: f64) -> ([[f64; 4]; 4], f64) {
+pub fn hermite_quintic_inverse(r: f64) -> ([[f64; 4]; 4], f64) {
     let mut m = [[0.0; 8]; 4];
     for k in 0..4 {
         let p = (k + 2) as i32;
@@ -579,6 +583,7 @@ pub fn integrate(
         let mut rejected_last = false;
         let mut nonfinite_run = 0;
         let mut shrink = Shrink::ErrorTest;
+        let mut segment_start = true;
 
         while t < t_end {
             if sys.stats.steps + sys.stats.rejected_steps >= options.max_steps {
@@ -671,6 +676,8 @@ pub fn integrate(
             if err_norm <= 1.0 {
                 sys.stats.steps += 1;
                 st.dense_coefficients(h, y, &f_new);
+                out.record_stages(t, t_new, h, segment_start, y, &st.k);
+                segment_start = false;
                 out.record_step(t, t_new, h, &st.coeffs, &st.y_new, &mut scratch);
                 st.remember_step(t, h, y);
                 y.copy_from_slice(&st.y_new);

@@ -233,6 +233,36 @@ impl NewtonMatrix {
     /// structure or outside the matrix are ignored (a model defined at run time could report
     /// them; they must not corrupt memory or panic). Returns false if an entry is not finite.
     pub fn load_jacobian(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64]) -> bool {
+        self.load(model, t, x, p, false)
+    }
+
+    /// Loads J^T instead of J, for the transposed stage systems of the adjoint: the matrix must
+    /// have been made with the transposed structure (`Sparsity::transposed`).
+    pub fn load_transposed_jacobian(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64]) -> bool {
+        self.load(model, t, x, p, true)
+    }
+
+    /// `out = A v` for the loaded matrix A (J, or J^T when loaded transposed).
+    pub fn jacobian_product(&self, v: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        match self.layout {
+            Layout::Dense => {
+                for (o, row) in out.iter_mut().zip(self.jacobian.chunks_exact(n.max(1))) {
+                    *o = row.iter().zip(v).map(|(a, b)| a * b).sum();
+                }
+            }
+            Layout::Band { kl, ku, .. } => {
+                let width = kl + ku + 1;
+                for (i, o) in out.iter_mut().enumerate().take(n) {
+                    let lo = i.saturating_sub(kl);
+                    let hi = (i + ku).min(n - 1);
+                    *o = (lo..=hi).map(|j| self.jacobian[i * width + (j + kl - i)] * v[j]).sum();
+                }
+            }
+        }
+    }
+
+    fn load(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64], transpose: bool) -> bool {
         self.jacobian.iter_mut().for_each(|v| *v = 0.0);
         let n = self.n;
         let mut finite = true;
@@ -240,6 +270,7 @@ impl NewtonMatrix {
             Layout::Dense => {
                 let jac = &mut self.jacobian;
                 model.jacobian_x(t, x, p, &mut |i, j, v| {
+                    let (i, j) = if transpose { (j, i) } else { (i, j) };
                     if i < n && j < n {
                         jac[i * n + j] = v;
                         finite &= v.is_finite();
@@ -250,6 +281,7 @@ impl NewtonMatrix {
                 let jac = &mut self.jacobian;
                 let width = kl + ku + 1;
                 model.jacobian_x(t, x, p, &mut |i, j, v| {
+                    let (i, j) = if transpose { (j, i) } else { (i, j) };
                     if i < n && j < n && j + kl >= i && j <= i + ku {
                         jac[i * width + (j + kl - i)] = v;
                         finite &= v.is_finite();

@@ -10,6 +10,7 @@
 //! - [`linear_solver`]: dense and band LU of the Newton matrix;
 //! - [`error_norm`], [`step_size`], [`sample_output`], [`augmented_system`]: what both share.
 
+pub mod adjoint;
 mod augmented_system;
 pub mod dopri5;
 pub mod error_norm;
@@ -26,6 +27,7 @@ mod test_problems;
 mod tests;
 
 use crate::model::Model;
+pub use adjoint::{AdjointGradient, Tape};
 use augmented_system::AugmentedSystem;
 use sample_output::SampleOutput;
 
@@ -235,6 +237,18 @@ impl DenseOutput {
 /// The integration runs from t0 to the last sample time, stopping and restarting exactly at
 /// every `Model::breakpoints` time inside that interval, so that no step straddles a kink.
 pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -> Result<Trajectory, IntegrationError> {
+    run(problem, method, options, false).map(|(trajectory, _)| trajectory)
+}
+
+/// As [`simulate`], keeping every accepted step for the adjoint sweep ([`adjoint::gradient`]).
+/// Forward sensitivities are not integrated (the adjoint replaces them).
+pub fn simulate_for_adjoint(problem: &OdeProblem, method: Method, options: &SolverOptions) -> Result<(Trajectory, Tape), IntegrationError> {
+    let plain = OdeProblem { sensitivities: None, ..*problem };
+    let (trajectory, tape) = run(&plain, method, options, true)?;
+    Ok((trajectory, tape.unwrap_or_else(|| Tape::new(method, 0))))
+}
+
+fn run(problem: &OdeProblem, method: Method, options: &SolverOptions, record: bool) -> Result<(Trajectory, Option<Tape>), IntegrationError> {
     let bad = |message: String| IntegrationError {
         t: problem.t0,
         reason: FailureReason::BadProblem(message),
@@ -249,6 +263,9 @@ pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -
     let mut y = vec![0.0; sys.len()];
     sys.initial_value(problem.x0, &mut y);
     let mut out = SampleOutput::new(problem.t_out, n, m, options.keep_dense);
+    if record {
+        out.tape = Some(Tape::new(method, n));
+    }
     out.record_point(problem.t0, &y);
 
     let result = match problem.t_out.last() {
@@ -270,7 +287,7 @@ pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -
     };
     let stats = sys.stats;
     result.map_err(|(t, reason)| IntegrationError { t, reason, stats })?;
-    Ok(Trajectory {
+    let trajectory = Trajectory {
         method,
         t: problem.t_out.to_vec(),
         n_states: n,
@@ -279,7 +296,8 @@ pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -
         sensitivities: out.sensitivities,
         stats,
         dense: out.dense,
-    })
+    };
+    Ok((trajectory, out.tape))
 }
 
 /// The problem's shape and values, checked before any model call.

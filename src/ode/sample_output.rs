@@ -2,6 +2,7 @@
 //! "Solving ODEs I", section II.6, dense output). Only the implicit method on a stiff step lands
 //! on a sample instead (see `esdirk5::integrate`).
 
+use super::adjoint::{SampleAt, Tape};
 use super::{DenseOutput, DensePiece};
 
 /// Fills the states and sensitivities at the sample times as the integration advances.
@@ -14,6 +15,8 @@ pub struct SampleOutput<'a> {
     pub states: Vec<f64>,
     pub sensitivities: Vec<f64>,
     pub dense: Option<DenseOutput>,
+    /// The accepted steps' stages and where each sample came from, for the adjoint sweep.
+    pub tape: Option<Tape>,
 }
 
 impl<'a> SampleOutput<'a> {
@@ -26,6 +29,16 @@ impl<'a> SampleOutput<'a> {
             states: vec![0.0; t_out.len() * n],
             sensitivities: vec![0.0; t_out.len() * n * m],
             dense: keep_dense.then(DenseOutput::default),
+            tape: None,
+        }
+    }
+
+    /// Records an accepted step for the adjoint (when a tape is kept): its start y, its stage
+    /// derivatives `k` (every stage, blocks of n) and whether it opens a segment. Called before
+    /// [`SampleOutput::record_step`] of the same step.
+    pub fn record_stages(&mut self, t: f64, t_end: f64, h: f64, segment_start: bool, y: &[f64], k: &[f64]) {
+        if let Some(tape) = self.tape.as_mut() {
+            tape.push_step(t, t_end, h, segment_start, y, k);
         }
     }
 
@@ -48,6 +61,9 @@ impl<'a> SampleOutput<'a> {
     pub fn record_point(&mut self, t: f64, y: &[f64]) {
         while self.next < self.t_out.len() && self.t_out[self.next] <= t {
             self.write(self.next, y);
+            if let Some(tape) = self.tape.as_mut() {
+                tape.push_sample(self.next, SampleAt::Initial);
+            }
             self.next += 1;
         }
     }
@@ -61,12 +77,17 @@ impl<'a> SampleOutput<'a> {
         let len = y_new.len();
         while self.next < self.t_out.len() && self.t_out[self.next] <= t_end {
             let ts = self.t_out[self.next];
-            if ts == t_end {
+            let at = if ts == t_end {
                 self.write(self.next, y_new);
+                SampleAt::End
             } else {
                 let theta = ((ts - t) / h).clamp(0.0, 1.0);
                 horner(coeffs, len, theta, scratch);
                 self.write(self.next, scratch);
+                SampleAt::Inside { theta }
+            };
+            if let Some(tape) = self.tape.as_mut() {
+                tape.push_sample(self.next, at);
             }
             self.next += 1;
         }

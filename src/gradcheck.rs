@@ -1,0 +1,269 @@
+//! The objective's gradient three ways, side by side: forward sensitivities (`J^T psi(r)`), the
+//! discrete adjoint (one backward sweep) and central finite differences of whole solves. What
+//! `ident gradcheck` runs; a disagreement means a wrong derivative somewhere (a model's
+//! transposed products, a sensitivity seed, a sample's interpolation weights).
+//!
+//! The objective is the fit's: `Phi = sum_i phi(r_i / s_i)` with the problem's loss phi, where
+//! `s_i` is 1 for fixed sigmas and, for estimated ones, the group's maximum-likelihood scale at
+//! the initial values, held fixed (so Phi is -2 ln L up to constants for l2, and half of it for
+//! l1). The gradient is in the optimiser's scale (log10 for log parameters), at `initial`.
+//!
+//! Finite differences: Richardson's extrapolation of central differences at h and h/2,
+//! `(4 D(h/2) - D(h)) / 3`, whose truncation error is O(h^4). Each objective carries an
+//! integration error of about rtol relative, which the quotient divides by h: the fifth root
+//! balances the two at about rtol^(4/5) relative. The step moves p by that fraction:
+//! `h_k = rtol^(1/5) max(|theta_k|, 1e-3 (upper_k - lower_k))` for a linear parameter, and
+//! `h_k = rtol^(1/5) / ln 10` in log10 units for a log one (a relative change of rtol^(1/5)).
+//! Four solves per parameter.
+//!
+//! Tolerance: forward and adjoint are each the exact derivative of a solve at rtol, with
+//! different step sequences (the forward one also controls the sensitivities' error), so they
+//! differ by about the integration error, taken as `TOL_EXACT_FACTOR * rtol`; against finite
+//! differences `TOL_FD_FACTOR * rtol^(4/5)` is added. Components are compared relative to the
+//! larger of the pair plus a floor of the same tolerance times the largest component, so that a
+//! component near zero beside large ones is not judged on its own roundoff.
+
+use std::time::Instant;
+
+use crate::estimate::{robust, EstimationConfig, ResidualModel};
+use crate::fit::{self, FitError};
+use crate::objective::{Differentiation, ProblemResiduals};
+use crate::problem::Problem;
+
+/// Global integration error relative to rtol that the comparison allows (a solve's global error
+/// is its local tolerance amplified by the problem's stability, rarely more than a few hundred).
+pub const TOL_EXACT_FACTOR: f64 = 1e3;
+/// The finite differences' rtol^(4/5) error, with room for a large fifth derivative.
+pub const TOL_FD_FACTOR: f64 = 10.0;
+
+/// One way of computing the gradient.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gradient {
+    pub values: Vec<f64>,
+    /// Median wall time of one gradient.
+    pub wall_s: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct GradientCheck {
+    pub parameters: Vec<String>,
+    pub objective: f64,
+    pub forward: Gradient,
+    pub adjoint: Gradient,
+    pub fd: Gradient,
+    /// The finite-difference step of each parameter (optimiser scale).
+    pub fd_steps: Vec<f64>,
+    /// Median wall time of one plain solve of every experiment.
+    pub solve_wall_s: f64,
+    /// Largest scaled difference of each pair: forward-adjoint, forward-fd, adjoint-fd.
+    pub forward_adjoint: f64,
+    pub forward_fd: f64,
+    pub adjoint_fd: f64,
+    pub tol_exact: f64,
+    pub tol_fd: f64,
+    /// Backward steps, checkpointed values and transposed products of one adjoint gradient.
+    pub adjoint_work: crate::ode::Stats,
+}
+
+impl GradientCheck {
+    pub fn max_rel_diff(&self) -> f64 {
+        self.forward_adjoint.max(self.forward_fd).max(self.adjoint_fd)
+    }
+
+    /// The methods that disagree: each one outside tolerance against both others (the odd one
+    /// out), or, when no single one is, both members of every pair outside tolerance.
+    pub fn disagreeing(&self) -> Vec<&'static str> {
+        let pairs = [
+            ("forward", "adjoint", self.forward_adjoint > self.tol_exact),
+            ("forward", "fd", self.forward_fd > self.tol_fd),
+            ("adjoint", "fd", self.adjoint_fd > self.tol_fd),
+        ];
+        let odd: Vec<&'static str> = ["forward", "adjoint", "fd"]
+            .into_iter()
+            .filter(|m| pairs.iter().filter(|(a, b, bad)| *bad && (a == m || b == m)).count() == 2)
+            .collect();
+        if !odd.is_empty() {
+            return odd;
+        }
+        let mut bad: Vec<&'static str> = pairs.iter().filter(|p| p.2).flat_map(|p| [p.0, p.1]).collect();
+        bad.sort_unstable();
+        bad.dedup();
+        bad
+    }
+
+    pub fn ok(&self) -> bool {
+        self.disagreeing().is_empty()
+    }
+}
+
+/// The largest `|a_k - b_k| / (max(|a_k|, |b_k|) + floor)` with `floor = tol * max_k |a_k|`.
+pub fn scaled_difference(a: &[f64], b: &[f64], tol: f64) -> f64 {
+    let largest = a.iter().chain(b).fold(0.0f64, |m, v| m.max(v.abs()));
+    let floor = (tol * largest).max(f64::MIN_POSITIVE);
+    a.iter().zip(b).map(|(x, y)| (x - y).abs() / (x.abs().max(y.abs()) + floor)).fold(0.0, f64::max)
+}
+
+/// The objective as a function of the residuals: its value and dPhi/dr_i.
+struct Objective {
+    loss: robust::Loss,
+    /// `s_i` of every residual.
+    scale: Vec<f64>,
+}
+
+impl Objective {
+    fn new(config: &EstimationConfig, r0: &[f64]) -> Objective {
+        let mut scale = vec![1.0; r0.len()];
+        if let Some(noise) = &config.noise {
+            for (g, _) in noise.estimate.iter().enumerate().filter(|(_, &e)| e) {
+                let raw: Vec<f64> = r0.iter().zip(&noise.group_of).filter(|(_, &gi)| gi == g).map(|(r, _)| *r).collect();
+                let s = robust::noise_scale(config.loss, &raw);
+                let s = if s > 0.0 && s.is_finite() { s } else { 1.0 };
+                for (si, _) in scale.iter_mut().zip(&noise.group_of).filter(|(_, &gi)| gi == g) {
+                    *si = s;
+                }
+            }
+        }
+        Objective { loss: config.loss, scale }
+    }
+
+    fn value(&self, r: &[f64]) -> f64 {
+        r.iter().zip(&self.scale).map(|(ri, s)| self.loss.phi(ri / s)).sum()
+    }
+
+    fn weights(&self, r: &[f64]) -> Vec<f64> {
+        r.iter().zip(&self.scale).map(|(ri, s)| self.loss.psi(ri / s) / s).collect()
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() { f64::NAN } else { v[v.len() / 2] }
+}
+
+/// Times `f` `repeat` times (at least once) and returns its last value and the median time.
+fn timed<T>(repeat: usize, mut f: impl FnMut() -> Result<T, String>) -> Result<(T, f64), String> {
+    let mut times = Vec::new();
+    let mut last = None;
+    for _ in 0..repeat.max(1) {
+        let clock = Instant::now();
+        last = Some(f()?);
+        times.push(clock.elapsed().as_secs_f64());
+    }
+    Ok((last.expect("at least one run"), median(times)))
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum GradcheckError {
+    #[error(transparent)]
+    Fit(#[from] FitError),
+    #[error("at the initial values: {0}")]
+    Evaluation(String),
+}
+
+/// The three gradients of `problem`'s objective at its initial values, each timed as the
+/// median of `repeat` runs.
+pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, GradcheckError> {
+    problem.require_data().map_err(FitError::from)?;
+    let (model, _, _) = fit::residuals(problem, Differentiation::Forward)?;
+    let config = fit::configuration(problem, &model, 1, 1);
+    let scales: Vec<_> = config.parameters.iter().map(|q| q.scale).collect();
+    let p0: Vec<f64> = config.parameters.iter().map(|q| q.initial).collect();
+    let theta0 = crate::estimate::scale::to_optimiser(&scales, &p0);
+    let chain = crate::estimate::scale::derivatives(&scales, &theta0);
+    let rtol = problem.solver.rtol;
+    let fail = |e: crate::estimate::EvaluationError| e.message;
+
+    let plain = |p: &[f64]| model.evaluate(p, false).map(|e| e.residuals.as_slice().to_vec()).map_err(fail);
+    let (r0, solve_wall_s) = timed(repeat, || plain(&p0)).map_err(GradcheckError::Evaluation)?;
+    let objective = Objective::new(&config, &r0);
+    let to_optimiser = |g: Vec<f64>| g.iter().zip(&chain).map(|(gi, c)| gi * c).collect::<Vec<f64>>();
+
+    let (forward, forward_s) = timed(repeat, || {
+        let e = model.evaluate(&p0, true).map_err(fail)?;
+        let r = e.residuals.as_slice();
+        let j = e.jacobian.ok_or("no Jacobian")?;
+        let w = nalgebra::DVector::from_vec(objective.weights(r));
+        Ok(to_optimiser(j.tr_mul(&w).as_slice().to_vec()))
+    })
+    .map_err(GradcheckError::Evaluation)?;
+
+    let before = model.work();
+    let (adjoint, adjoint_s) = timed(repeat, || {
+        let (_, g) = model.residuals_and_adjoint(&p0, &mut |r| objective.weights(r))?;
+        Ok(to_optimiser(g))
+    })
+    .map_err(GradcheckError::Evaluation)?;
+    let adjoint_work = per_run(model_work_since(&model, before), repeat.max(1));
+
+    let fifth_root = rtol.powf(0.2);
+    let fd_steps: Vec<f64> = config
+        .parameters
+        .iter()
+        .zip(&theta0)
+        .map(|(q, &t)| match q.scale {
+            crate::estimate::Scale::Log10 => fifth_root / std::f64::consts::LN_10,
+            crate::estimate::Scale::Lin => {
+                let width = q.upper - q.lower;
+                let typical = if width.is_finite() { 1e-3 * width } else { 1.0 };
+                fifth_root * t.abs().max(typical)
+            }
+        })
+        .collect();
+    let (fd, fd_s) = timed(repeat, || {
+        let mut g = vec![0.0; theta0.len()];
+        for (k, &h) in fd_steps.iter().enumerate() {
+            let at = |step: f64| -> Result<f64, String> {
+                let mut theta = theta0.clone();
+                theta[k] += step;
+                Ok(objective.value(&plain(&crate::estimate::scale::to_natural(&scales, &theta))?))
+            };
+            let central = |h: f64| -> Result<f64, String> { Ok((at(h)? - at(-h)?) / (2.0 * h)) };
+            g[k] = (4.0 * central(0.5 * h)? - central(h)?) / 3.0;
+        }
+        Ok(g)
+    })
+    .map_err(GradcheckError::Evaluation)?;
+
+    let tol_exact = TOL_EXACT_FACTOR * rtol;
+    let tol_fd = tol_exact + TOL_FD_FACTOR * rtol.powf(0.8);
+    Ok(GradientCheck {
+        parameters: config.parameters.iter().map(|q| q.name.clone()).collect(),
+        objective: objective.value(&r0),
+        forward_adjoint: scaled_difference(&forward, &adjoint, tol_exact),
+        forward_fd: scaled_difference(&forward, &fd, tol_fd),
+        adjoint_fd: scaled_difference(&adjoint, &fd, tol_fd),
+        forward: Gradient { values: forward, wall_s: forward_s },
+        adjoint: Gradient { values: adjoint, wall_s: adjoint_s },
+        fd: Gradient { values: fd, wall_s: fd_s },
+        fd_steps,
+        solve_wall_s,
+        tol_exact,
+        tol_fd,
+        adjoint_work,
+    })
+}
+
+fn model_work_since(model: &ProblemResiduals, before: crate::ode::Stats) -> crate::ode::Stats {
+    let now = model.work();
+    crate::ode::Stats {
+        steps: now.steps - before.steps,
+        rejected_steps: now.rejected_steps - before.rejected_steps,
+        rhs_evals: now.rhs_evals - before.rhs_evals,
+        jvp_evals: now.jvp_evals - before.jvp_evals,
+        jac_evals: now.jac_evals - before.jac_evals,
+        factorizations: now.factorizations - before.factorizations,
+        newton_iterations: now.newton_iterations - before.newton_iterations,
+    }
+}
+
+fn per_run(s: crate::ode::Stats, runs: usize) -> crate::ode::Stats {
+    crate::ode::Stats {
+        steps: s.steps / runs,
+        rejected_steps: s.rejected_steps / runs,
+        rhs_evals: s.rhs_evals / runs,
+        jvp_evals: s.jvp_evals / runs,
+        jac_evals: s.jac_evals / runs,
+        factorizations: s.factorizations / runs,
+        newton_iterations: s.newton_iterations / runs,
+    }
+}
