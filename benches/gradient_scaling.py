@@ -32,9 +32,12 @@ What is measured, for each n:
   sensitivity system (`fsens<N>_F` functions, N directions per sweep, at most 64 by CasADi's
   default `max_num_dir`); (c) adjoint: the same with `ad_weight = 1`, reverse mode, i.e. CVODES's
   checkpointed adjoint (`asens1_F`: the states forward with checkpoints, then the adjoint
-  backward, restarted at every sample time where chi2 injects a jump). Function construction is
-  timed separately from evaluation; each evaluation is timed with time.perf_counter, the median of
-  --repeat calls (fewer when a call takes more than 2 s).
+  backward, restarted at every sample time where chi2 injects a jump). Going forward, CVODES
+  interpolates at the sample times rather than stopping there (the plain solve takes fewer steps
+  than there are samples); going backward, each of the 600 restarts begins again at order 1
+  with a small step, which is why its backward steps far outnumber its forward ones. Function
+  construction is timed separately from evaluation; each evaluation is timed with
+  time.perf_counter, the median of --repeat calls (fewer when a call takes more than 2 s).
 
 Checks printed for each n:
 - CasADi's T2, T4 at the initial parameters against `ident simulate` of the same problem
@@ -43,7 +46,9 @@ Checks printed for each n:
 - CasADi's forward and adjoint gradients against each other, and against a central difference of
   CasADi's own chi2 in two components (k2_1 and k4_n), computed at rtol = atol = 1e-11 with a
   relative step of 1e-4 so that the difference quotient is not integration noise.
-- CasADi's gradients against ident's (when `ident gradcheck` is available).
+- CasADi's adjoint gradient against ident's three (normwise), ident's forward and adjoint
+  against the same two finite-difference components, and chi2 against ident's objective (when
+  `ident gradcheck` is available).
 - CVODES's counters, summed over every integration of one call: steps of the plain solve; steps
   of the forward mode (the nominal solve plus each sweep's sensitivity integration); for the
   adjoint, the forward steps (the nominal solve and the checkpointed one) and the backward steps.
@@ -55,6 +60,10 @@ Run from the repository root:
 
     python3 benches/gradient_scaling.py [--nodes 5,10,20,50,100] [--ident target/release/ident]
                                         [--repeat 5] [--json OUT.json] [--keep DIR]
+                                        [--casadi-rtol 1e-8 --casadi-atol 1e-10]
+
+(--casadi-rtol/--casadi-atol change CVODES's tolerances only, e.g. to compare at equal accuracy:
+at the same rtol CVODES's interpolated outputs are about 100 times less accurate than esdirk5's.)
 
 Needs numpy and casadi (`pip install numpy "casadi==3.8.*"`). Until `ident gradcheck` exists (or
 when the binary lacks it), the ident columns read "n/a" and the rest still runs; without any ident
@@ -463,7 +472,7 @@ def synthetic_data(n, times):
 # One size
 
 
-def benchmark_size(n, ident, repeat, folder):
+def benchmark_size(n, ident, repeat, folder, casadi_tolerances=(RTOL, ATOL)):
     row = {"nodes": n, "states": 2 * n, "parameters": 2 * n}
     folder.mkdir(parents=True, exist_ok=True)
     generating, problem, tight = folder / "generate.toml", folder / "problem.toml", folder / "problem_tight.toml"
@@ -489,7 +498,7 @@ def benchmark_size(n, ident, repeat, folder):
 
     # CasADi: construction, then the timed evaluations with their counters.
     k0 = initial_conductivities(n)
-    model = CasadiNozzle(n, times, data[0], data[1])
+    model = CasadiNozzle(n, times, data[0], data[1], *casadi_tolerances)
     casadi = {
         "build_solve_s": model.build_solve_s,
         "build_forward_s": model.build_forward_s,
@@ -502,7 +511,7 @@ def benchmark_size(n, ident, repeat, folder):
     casadi["forward_gradient"], casadi["adjoint_gradient"] = g_forward.tolist(), g_adjoint.tolist()
     casadi["forward_sweeps"] = forward_sweeps(model.gradient_forward)
     # The counters come from a twin built with print_stats, called once each outside the timing.
-    counting = CasadiNozzle(n, times, data[0], data[1], print_stats=True)
+    counting = CasadiNozzle(n, times, data[0], data[1], *casadi_tolerances, print_stats=True)
     casadi["counters"] = {
         "solve": cvodes_counters(lambda: counting.solve(k0)),
         "forward": cvodes_counters(lambda: counting.forward(k0)),
@@ -595,11 +604,18 @@ def markdown_table(rows):
     return "\n".join(lines)
 
 
+def ident_backward_steps(ident):
+    if not ident["available"]:
+        return "n/a"
+    return ident["raw"].get("adjoint", {}).get("backward_steps", "n/a")
+
+
 def casadi_table(rows):
     lines = [
         "| n | build: solve / forward / adjoint (s) | timed calls: solve, fwd, adj | solve: steps | forward: sweeps (dirs) "
-        "| forward: steps (integrations) | adjoint: forward steps (nominal + checkpointed) | adjoint: backward steps |",
-        "| ---: | --- | --- | ---: | --- | ---: | ---: | ---: |",
+        "| forward: steps (integrations) | adjoint: forward steps (nominal + checkpointed) | adjoint: backward steps "
+        "| ident adjoint: backward steps |",
+        "| ---: | --- | --- | ---: | --- | ---: | ---: | ---: | ---: |",
     ]
     for row in rows:
         c = row["casadi"]
@@ -609,7 +625,7 @@ def casadi_table(rows):
             f"| {len(c['solve_runs_s'])}, {len(c['forward_runs_s'])}, {len(c['adjoint_runs_s'])} "
             f"| {solve['forward_steps']} | {c['forward_sweeps']} "
             f"| {forward['forward_steps']} ({forward['forward_integrations']}) "
-            f"| {adjoint['forward_steps']} | {adjoint['backward_steps']} |"
+            f"| {adjoint['forward_steps']} | {adjoint['backward_steps']} | {ident_backward_steps(row['ident'])} |"
         )
     return "\n".join(lines)
 
@@ -619,8 +635,8 @@ def checks_table(rows):
         return "n/a" if value is None else f"{value:.1e}"
 
     lines = [
-        "| n | max abs(T) CasADi - ident simulate, rtol 1e-8 (K) | same, rtol 1e-11 (K) "
-        "| rtol 1e-8 against 1e-11: CasADi / ident (K) | CasADi fwd vs adj "
+        "| n | max abs(T) CasADi - ident simulate, benchmark tolerances (K) | same, both at rtol 1e-11 (K) "
+        "| benchmark tolerances against rtol 1e-11: CasADi / ident (K) | CasADi fwd vs adj "
         "| CasADi fwd / adj vs fd (1e-11): first | last | ident fwd / adj vs the same fd "
         "| CasADi adj vs ident fwd / adj / fd | chi2 CasADi vs ident | ident max_rel_diff, ok |",
         "| ---: | ---: | ---: | --- | ---: | --- | --- | --- | --- | ---: | --- |",
@@ -639,7 +655,8 @@ def checks_table(rows):
         lines.append(
             f"| {row['nodes']} | {fmt(k['ident_vs_casadi_benchmark_K'])} | {fmt(k['ident_vs_casadi_tight_K'])} "
             f"| {fmt(k['casadi_tight_vs_benchmark_K'])} / {fmt(k['ident_tight_vs_benchmark_K'])} "
-            f"| {fmt(k['forward_vs_adjoint'])} | {fd[0]} | {fd[1]} | {ident_fd} | {versus_ident} | {fmt(k.get('chi2_casadi_vs_ident_rel'))} | {ident_own} |"
+            f"| {fmt(k['forward_vs_adjoint'])} | {fd[0]} | {fd[1]} | {ident_fd} | {versus_ident} "
+            f"| {fmt(k.get('chi2_casadi_vs_ident_rel'))} | {ident_own} |"
         )
     return "\n".join(lines)
 
@@ -655,6 +672,9 @@ def main():
     parser.add_argument("--repeat", type=int, default=5, help="timed calls per measurement (median)")
     parser.add_argument("--json", dest="json_out", help="write every figure to this JSON file")
     parser.add_argument("--keep", help="write the problem files and data here instead of a temporary folder")
+    parser.add_argument("--casadi-rtol", type=float, default=RTOL,
+                        help="CVODES's rtol (default: ident's 1e-8; a smaller one compares at equal accuracy)")
+    parser.add_argument("--casadi-atol", type=float, default=ATOL, help="CVODES's atol (default: ident's 1e-10)")
     args = parser.parse_args()
     sizes = [int(s) for s in args.nodes.split(",") if s.strip()]
 
@@ -666,7 +686,7 @@ def main():
         for n in sizes:
             clock = time.perf_counter()
             load_before = os.getloadavg()[0]
-            row = benchmark_size(n, args.ident, args.repeat, base / f"nodes_{n}")
+            row = benchmark_size(n, args.ident, args.repeat, base / f"nodes_{n}", (args.casadi_rtol, args.casadi_atol))
             # Other work on the machine shows in the wall times: keep the 1-minute load average.
             row["load_average_1min"] = [load_before, os.getloadavg()[0]]
             rows.append(row)
@@ -675,8 +695,10 @@ def main():
                   f"{row['load_average_1min'][1]:.2f} after); data from {row['data']}; {status}", file=sys.stderr)
 
     print(f"## Gradient of chi2 for the nozzle with per-cell conductivities (CasADi {ca.__version__})\n")
+    print(f"ident: esdirk5, rtol {RTOL:g}, atol {ATOL:g}; CasADi: cvodes, rtol {args.casadi_rtol:g}, "
+          f"atol {args.casadi_atol:g}; medians of {args.repeat} calls.\n")
     print(markdown_table(rows))
-    print("\n### CasADi: construction and CVODES steps\n")
+    print("\n### CasADi's construction and CVODES's steps (ident's backward steps beside them)\n")
     print(casadi_table(rows))
     print("\n### Checks\n")
     print(checks_table(rows))
@@ -697,6 +719,8 @@ def main():
             "repeat": args.repeat,
             "rtol": RTOL,
             "atol": ATOL,
+            "casadi_rtol": args.casadi_rtol,
+            "casadi_atol": args.casadi_atol,
             "tight_rtol": TIGHT_RTOL,
             "tight_atol": TIGHT_ATOL,
             "fd_relative_step": FD_RELATIVE_STEP,

@@ -10,7 +10,7 @@ use crate::estimate::{
 };
 use crate::objective::{self, Differentiation, Layout, Prediction, ProblemResiduals};
 use crate::ode::{Method, Stats};
-use crate::problem::{self, GradientKind, IntegratorChoice, Problem, ProblemError, Sense, Sigma};
+use crate::problem::{self, GradientKind, IntegratorChoice, MethodChoice, Problem, ProblemError, Sense, Sigma};
 use crate::stiffness::{StiffnessAnalysis, StiffnessError};
 
 /// Command-line overrides of the problem's `[fit]` table.
@@ -31,8 +31,8 @@ pub enum FitError {
     Estimation(#[from] EstimationError),
     #[error("the problem has no estimated parameters: nothing to fit")]
     NothingToFit,
-    #[error("--gradient adjoint: adjoint gradients are not available in this version; use forward or fd")]
-    AdjointUnavailable,
+    #[error("gradient \"adjoint\" gives the objective's gradient, not the residuals' Jacobian that method \"lm\" needs; use method \"lbfgs\" or \"auto\"")]
+    AdjointWithLm,
     #[error("at the estimate: {0}")]
     Final(String),
 }
@@ -53,9 +53,56 @@ pub struct FitRun {
     /// The warm-up phase's tolerance and integrator work, when the starts had one.
     pub warm_up: Option<WarmUp>,
     pub gradient: GradientKind,
+    /// The local optimiser and why it was chosen.
+    pub optimiser: OptimiserChoice,
     pub starts: usize,
     pub seed: u64,
     pub wall_s: f64,
+}
+
+/// Problems with at least this many estimated parameters get L-BFGS on the adjoint gradient
+/// when method and gradient are "auto"; below it Levenberg-Marquardt on forward sensitivities.
+/// Measured on the nozzle wall with per-cell conductivities (benches/README.md, "Choosing the
+/// optimiser"): LM's iterations each integrate one sensitivity direction per parameter, so its
+/// cost per iteration grows with their number, while an L-BFGS iteration costs about one
+/// adjoint gradient whatever their number but takes more iterations.
+pub const LBFGS_CROSSOVER: usize = 30;
+
+/// The optimiser and gradient a fit runs with, and the reason in words for the report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OptimiserChoice {
+    pub method: estimate::Method,
+    pub gradient: GradientKind,
+    pub reason: String,
+}
+
+/// Resolves `[fit] method` and `gradient` ("auto" or not given) for a problem with `n_params`
+/// estimated parameters.
+pub fn choose_optimiser(method: Option<MethodChoice>, gradient: GradientKind, n_params: usize) -> Result<OptimiserChoice, FitError> {
+    use estimate::Method::{Lbfgs, Lm};
+    let by_size = || {
+        if n_params >= LBFGS_CROSSOVER {
+            (Lbfgs, format!("{n_params} estimated parameters, at least the crossover of {LBFGS_CROSSOVER} measured for L-BFGS on the adjoint against LM on forward sensitivities"))
+        } else {
+            (Lm, format!("{n_params} estimated parameters, below the crossover of {LBFGS_CROSSOVER} measured for L-BFGS on the adjoint against LM on forward sensitivities"))
+        }
+    };
+    let (method, reason) = match (method, gradient) {
+        (Some(MethodChoice::Lm), GradientKind::Adjoint) => return Err(FitError::AdjointWithLm),
+        (Some(MethodChoice::Lm), _) => (Lm, "method \"lm\" in the problem file".to_string()),
+        (Some(MethodChoice::Lbfgs), _) => (Lbfgs, "method \"lbfgs\" in the problem file".to_string()),
+        (None, GradientKind::Adjoint) | (Some(MethodChoice::Auto), GradientKind::Adjoint) => {
+            (Lbfgs, "the adjoint gives the objective's gradient, not the Jacobian LM needs".to_string())
+        }
+        (None, GradientKind::Auto) | (Some(MethodChoice::Auto), _) => by_size(),
+        (None, _) => (Lm, "the default".to_string()),
+    };
+    let gradient = match (method, gradient) {
+        (Lm, GradientKind::Auto) => GradientKind::Forward,
+        (Lbfgs, GradientKind::Auto) => GradientKind::Adjoint,
+        (_, g) => g,
+    };
+    Ok(OptimiserChoice { method, gradient, reason })
 }
 
 /// The warm-up phase of the starts (see `estimate`): LM on residuals integrated at a looser
@@ -96,17 +143,21 @@ fn fit_then<T>(
 ) -> Result<(FitRun, T), FitError> {
     let clock = Instant::now();
     problem.require_data()?;
-    let gradient = overrides.gradient.unwrap_or(problem.fit.gradient);
+    let requested = overrides.gradient.unwrap_or(problem.fit.gradient);
+    let choice = choose_optimiser(problem.fit.method, requested, problem.estimated().len())?;
+    let gradient = choice.gradient;
+    // The Jacobian (for LM, and for the uncertainty at an L-BFGS estimate) by forward
+    // sensitivities unless finite differences were asked for.
     let differentiation = match gradient {
-        GradientKind::Forward => Differentiation::Forward,
         GradientKind::Fd => Differentiation::FiniteDifferences,
-        GradientKind::Adjoint => return Err(FitError::AdjointUnavailable),
+        _ => Differentiation::Forward,
     };
     let (residual_model, methods, analyses) = residuals(problem, differentiation)?;
-    let residual_model = residual_model.with_warm_up();
+    let residual_model = residual_model.with_adjoint(gradient == GradientKind::Adjoint).with_warm_up();
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
     let seed = overrides.seed.unwrap_or(problem.fit.seed);
-    let config = configuration(problem, &residual_model, starts, seed);
+    let mut config = configuration(problem, &residual_model, starts, seed);
+    config.method = choice.method;
     let estimate = estimate::estimate(&residual_model, &config, progress)?;
 
     let predictions = residual_model.predictions(&estimate.best.p, false).map_err(FitError::Final)?;
@@ -128,6 +179,7 @@ fn fit_then<T>(
             .filter(|_| config.warm_up)
             .map(|o| WarmUp { rtol: o.rtol, atol: o.atol, work: warm_up_work }),
         gradient,
+        optimiser: choice,
         starts,
         seed,
         wall_s,

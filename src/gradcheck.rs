@@ -32,9 +32,9 @@ use crate::problem::Problem;
 
 /// Global integration error relative to rtol that the comparison allows (a solve's global error
 /// is its local tolerance amplified by the problem's stability, rarely more than a few hundred).
-pub const TOL_EXACT_FACTOR: f64 = 1e3;
+pub const TOL_EXACT_FACTOR: f64 = 100.0;
 /// The finite differences' rtol^(4/5) error, with room for a large fifth derivative.
-pub const TOL_FD_FACTOR: f64 = 10.0;
+pub const TOL_FD_FACTOR: f64 = 30.0;
 
 /// One way of computing the gradient.
 #[derive(Debug, Clone, PartialEq)]

@@ -15,7 +15,7 @@ pub struct Args {
     #[command(flatten)]
     fit: super::FitOptions,
     /// How the residuals are differentiated
-    #[arg(long, value_parser = ["forward", "adjoint", "fd"])]
+    #[arg(long, value_parser = ["forward", "adjoint", "fd", "auto"])]
     gradient: Option<String>,
 }
 

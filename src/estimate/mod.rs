@@ -28,6 +28,7 @@
 //! phase at its own start point.
 
 pub mod bounded_step;
+pub mod lbfgs;
 pub mod levenberg_marquardt;
 pub mod multistart;
 pub mod profile;
@@ -63,6 +64,37 @@ pub trait ResidualModel: Sync {
     /// of each start (see the module documentation); None when the model has no such twin.
     fn warm_up(&self) -> Option<&dyn ResidualModel> {
         None
+    }
+
+    /// The residuals at p and the product J^T w (natural units) with weights `w = weights(r)`
+    /// computed from those residuals, when the model has a cheaper way than forming J (an
+    /// adjoint sweep); None to let the estimator form it from [`ResidualModel::evaluate`].
+    #[allow(clippy::type_complexity)]
+    fn transposed_product(
+        &self,
+        _p: &[f64],
+        _weights: &mut dyn FnMut(&[f64]) -> Vec<f64>,
+    ) -> Option<Result<(DVector<f64>, DVector<f64>), EvaluationError>> {
+        None
+    }
+}
+
+/// The local optimiser of every start.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Levenberg-Marquardt on the residuals and their Jacobian: few iterations, each needing J.
+    Lm,
+    /// Projected L-BFGS on the objective and its gradient alone (`lbfgs`): more iterations,
+    /// each one gradient, which the adjoint gives whatever the number of parameters.
+    Lbfgs,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Lm => "lm",
+            Method::Lbfgs => "lbfgs",
+        }
     }
 }
 
@@ -146,6 +178,7 @@ pub struct EstimationConfig {
     pub tolerances: Tolerances,
     /// Whether starts begin on the model's warm-up twin, when it has one.
     pub warm_up: bool,
+    pub method: Method,
 }
 
 impl EstimationConfig {
@@ -163,6 +196,7 @@ impl EstimationConfig {
             max_iter: 200,
             tolerances: Tolerances::default(),
             warm_up: true,
+            method: Method::Lm,
         }
     }
 }
@@ -196,6 +230,8 @@ pub enum EstimationError {
     Invalid(String),
     #[error("every start failed; start 0: {first}")]
     AllStartsFailed { first: String },
+    #[error("{0}")]
+    Final(String),
 }
 
 /// The result of one local run.
@@ -395,10 +431,13 @@ pub fn estimate(
         };
         return Err(EstimationError::AllStartsFailed { first });
     };
-    let best = match &starts[best_index].outcome {
+    let mut best = match &starts[best_index].outcome {
         Ok(f) => f.clone(),
         Err(m) => return Err(EstimationError::AllStartsFailed { first: m.clone() }),
     };
+    if best.jacobian.ncols() != best.theta.len() {
+        best.jacobian = weighted_jacobian(model, config, &scales, &best).map_err(EstimationError::Final)?;
+    }
     let tolerance = BEST_TOLERANCE * best.objective.abs().max(1.0);
     let fits = || starts.iter().filter_map(|s| s.outcome.as_ref().ok());
     let multistart = MultistartSummary {
@@ -456,6 +495,25 @@ pub fn estimate(
         counters,
         warm_up_counters,
     })
+}
+
+/// The Jacobian of a local run's weighted residuals in the optimiser's scale, formed once at its
+/// end (L-BFGS runs do not form it on the way): dr_i/dtheta_k / s_i.
+fn weighted_jacobian(model: &dyn ResidualModel, config: &EstimationConfig, scales: &[Scale], fit: &LocalFit) -> Result<DMatrix<f64>, String> {
+    let e = model.evaluate(&fit.p, true).map_err(|e| format!("the Jacobian at the estimate: {}", e.message))?;
+    let j = e.jacobian.ok_or("the model returned no Jacobian at the estimate")?;
+    let (n, m) = (model.n_residuals(), fit.theta.len());
+    if j.shape() != (n, m) {
+        return Err(format!("the model returned a {:?} Jacobian, expected ({n}, {m})", j.shape()));
+    }
+    let divisor: Vec<f64> = (0..n)
+        .map(|i| match &config.noise {
+            Some(g) if g.estimate[g.group_of[i]] => fit.noise_scales[g.group_of[i]],
+            _ => 1.0,
+        })
+        .collect();
+    let dp = scale::derivatives(scales, &fit.theta);
+    Ok(DMatrix::from_fn(n, m, |i, k| j[(i, k)] * dp[k] / divisor[i]))
 }
 
 fn validate(model: &dyn ResidualModel, config: &EstimationConfig) -> Result<(), EstimationError> {
@@ -678,9 +736,135 @@ fn run_start(
     Ok(fit)
 }
 
+/// One phase of a start with the configured optimiser.
+fn local_fit(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    feasible: &FeasibleSet,
+    theta0: DVector<f64>,
+) -> Result<LocalFit, String> {
+    match config.method {
+        Method::Lm => local_fit_lm(model, config, feasible, theta0),
+        Method::Lbfgs => local_fit_lbfgs(model, config, feasible, theta0),
+    }
+}
+
+/// The argmin problem of L-BFGS: theta -> (F, grad F) with F = sum phi(r_i / s_i), the
+/// gradient by the model's transposed product (its adjoint) when it has one, else J^T psi.
+struct GradientObjective<'a> {
+    model: &'a dyn ResidualModel,
+    scales: &'a [Scale],
+    divisor: Vec<f64>,
+    loss: Loss,
+}
+
+impl GradientObjective<'_> {
+    fn weights(&self, r: &[f64]) -> Vec<f64> {
+        r.iter().zip(&self.divisor).map(|(v, s)| self.loss.psi(v / s) / s).collect()
+    }
+}
+
+impl Operator for GradientObjective<'_> {
+    type Param = DVector<f64>;
+    type Output = (f64, DVector<f64>);
+
+    fn apply(&self, theta: &DVector<f64>) -> Result<(f64, DVector<f64>), argmin::core::Error> {
+        let p = scale::to_natural(self.scales, theta.as_slice());
+        let fail = |e: EvaluationError| argmin::core::Error::msg(e.message);
+        let (r, g) = match self.model.transposed_product(&p, &mut |r| self.weights(r)) {
+            Some(result) => result.map_err(fail)?,
+            None => {
+                let e = self.model.evaluate(&p, true).map_err(fail)?;
+                let j = e.jacobian.ok_or_else(|| argmin::core::Error::msg("the model returned no Jacobian"))?;
+                let w = DVector::from_vec(self.weights(e.residuals.as_slice()));
+                let g = j.tr_mul(&w);
+                (e.residuals, g)
+            }
+        };
+        if r.len() != self.divisor.len() || g.len() != theta.len() {
+            return Err(argmin::core::Error::msg("the model returned residuals or a gradient of the wrong length"));
+        }
+        let cost: f64 = r.iter().zip(&self.divisor).map(|(v, s)| self.loss.phi(v / s)).sum();
+        let dp = scale::derivatives(self.scales, theta.as_slice());
+        Ok((cost, DVector::from_fn(g.len(), |k, _| g[k] * dp[k])))
+    }
+}
+
+/// One phase of a start by L-BFGS, alternating with the noise-scale update as LM does. The
+/// Jacobian is not formed here (that is the point of the method); the estimator forms it once,
+/// at the best start's end, for the uncertainty analysis.
+fn local_fit_lbfgs(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    feasible: &FeasibleSet,
+    theta0: DVector<f64>,
+) -> Result<LocalFit, String> {
+    let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
+    let n = model.n_residuals();
+    let estimated = estimated_groups(config, n);
+    let n_groups = config.noise.as_ref().map_or(0, |g| g.names.len());
+    let mut noise_scales = vec![1.0; n_groups];
+    let mut divisor = vec![1.0; n];
+    let mut counters = Counters::default();
+    let raw_at = |theta: &DVector<f64>| -> Result<Vec<f64>, String> {
+        let p = scale::to_natural(&scales, theta.as_slice());
+        let e = model.evaluate(&p, false).map_err(|e| e.message)?;
+        Ok(e.residuals.as_slice().to_vec())
+    };
+    if !estimated.is_empty() {
+        let raw = raw_at(&theta0)?;
+        counters.residual_evaluations += 1;
+        update_noise(config.loss, &estimated, &raw, &mut noise_scales, &mut divisor)?;
+    }
+    let t = config.tolerances;
+    let mut theta = theta0;
+    let mut rounds_converged = estimated.is_empty();
+    for _ in 0..NOISE_ROUNDS {
+        let budget = (config.max_iter as u64).saturating_sub(counters.iterations).max(1);
+        let solver = lbfgs::ProjectedLbfgs::new(feasible.clone())
+            .with_tol_gradient(t.gradient)
+            .and_then(|s| s.with_tol_objective(t.objective))
+            .and_then(|s| s.with_tol_step(t.step))
+            .map_err(|e| e.to_string())?;
+        let problem = GradientObjective { model, scales: &scales, divisor: divisor.clone(), loss: config.loss };
+        let result = Executor::new(problem, solver)
+            .configure(|s| s.param(theta.clone()).max_iters(budget))
+            .run()
+            .map_err(|e| e.to_string())?;
+        counters.iterations += result.state.get_iter();
+        counters.residual_evaluations += result.solver.evaluations();
+        counters.jacobian_evaluations += result.solver.evaluations();
+        let stop = result.solver.termination();
+        theta = result.state.get_param().cloned().ok_or("L-BFGS returned no parameters")?;
+        let gradient = result.state.get_gradient().cloned().ok_or("L-BFGS returned no gradient")?;
+        let raw = raw_at(&theta)?;
+        counters.residual_evaluations += 1;
+        let out_of_budget = counters.iterations >= config.max_iter as u64;
+        if !estimated.is_empty() && !rounds_converged {
+            let before = noise_scales.clone();
+            update_noise(config.loss, &estimated, &raw, &mut noise_scales, &mut divisor)?;
+            rounds_converged = estimated
+                .iter()
+                .all(|(k, _)| (noise_scales[*k] - before[*k]).abs() <= NOISE_TOLERANCE * before[*k]);
+        }
+        if rounds_converged || out_of_budget {
+            let r = DVector::from_fn(n, |i, _| raw[i] / divisor[i]);
+            let termination = match (stop, result.state.get_termination_reason()) {
+                (Some(t), _) => t.text().to_string(),
+                (None, Some(reason)) => reason.text().to_string(),
+                (None, None) => "not terminated".to_string(),
+            };
+            let converged = rounds_converged && !out_of_budget && stop.is_some();
+            let j = DMatrix::zeros(n, 0);
+            return Ok(local_result(config, &scales, &divisor, theta, r, j, gradient, noise_scales, counters, termination, converged));
+        }
+    }
+    Err(format!("noise scales still changing after {NOISE_ROUNDS} alternation rounds"))
+}
+
 /// One phase of a start: LM on theta, alternating with the noise-scale update when any scale
 /// is estimated.
-fn local_fit(
+fn local_fit_lm(
     model: &dyn ResidualModel,
     config: &EstimationConfig,
     feasible: &FeasibleSet,
@@ -849,7 +1033,6 @@ fn finish(
     state: &LmState,
 ) -> LocalFit {
     let loss = config.loss;
-    let loss_value = loss.objective(r.as_slice());
     let gradient = j.tr_mul(&r.map(|v| loss.psi(v)));
     let termination = match (stop, state.get_termination_reason()) {
         (Some(t), _) => t.text().to_string(),
@@ -859,9 +1042,29 @@ fn finish(
     // The damping limit is reached when no step, however short, lowers the loss in double
     // precision: a (possibly non-smooth, as for l1) local minimum, so it counts as converged.
     let converged = rounds_converged && stop.is_some();
+    local_result(config, scales, divisor, theta, r, j, gradient, noise_scales, counters, termination, converged)
+}
+
+/// A local run's result from where it ended: the objective compared across starts is the loss,
+/// or -2 ln L when a noise scale is estimated.
+#[allow(clippy::too_many_arguments)]
+fn local_result(
+    config: &EstimationConfig,
+    scales: &[Scale],
+    divisor: &[f64],
+    theta: DVector<f64>,
+    r: DVector<f64>,
+    j: DMatrix<f64>,
+    gradient: DVector<f64>,
+    noise_scales: Vec<f64>,
+    counters: Counters,
+    termination: String,
+    converged: bool,
+) -> LocalFit {
+    let loss_value = config.loss.objective(r.as_slice());
     let objective = if noise_estimated(config) {
         let sigma = residual_sigma(config, divisor);
-        robust::minus_two_log_likelihood(loss, r.as_slice(), &sigma)
+        robust::minus_two_log_likelihood(config.loss, r.as_slice(), &sigma)
     } else {
         loss_value
     };

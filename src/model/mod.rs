@@ -739,4 +739,58 @@ mod tests {
             }
         }
     }
+
+    /// The reverse-mode products against the transposes of the dual-number Jacobians, for every
+    /// model and the options that change its equations, at perturbed states and parameters:
+    /// `lambda^T f_x`, `lambda^T f_p` from `rhs_vjp` and `mu^T h_x`, `mu^T h_p` from
+    /// `outputs_vjp` against the same sums over `jacobian_x`, `jacobian_p` and `outputs_jvp`.
+    /// The same derivative rules summed in another order: equal to roundoff of the sums.
+    #[test]
+    fn transposed_products_match_the_transposed_jacobians() {
+        let mut next = sequence(11);
+        let option = |name: &str, v: OptionValue| Options::from([(name.to_string(), v)]);
+        let mut cases: Vec<(&str, Options)> = KINDS.iter().map(|&k| (k, Options::new())).collect();
+        cases.push(("nozzle", option("outer", OptionValue::Text("radiation".into()))));
+        cases.push(("nozzle", option("conductivity", OptionValue::Text("per_cell".into()))));
+        cases.push(("nonlinear_rlc", option("source", OptionValue::Text("sin_atan".into()))));
+        cases.push(("reaction_wheel", option("damper", OptionValue::Text("linear".into()))));
+        cases.push(("hydraulic_loop", option("cooler", OptionValue::Text("off".into()))));
+        for (kind, options) in &cases {
+            let model = build(kind, options, &Constants::new()).unwrap();
+            let info = model.info().clone();
+            let x: Vec<f64> = info.default_x0().iter().map(|v| v * (1.0 + 0.1 * next()) + 0.01 * next()).collect();
+            let p: Vec<f64> = info.default_parameters().iter().map(|v| v * (1.0 + 0.1 * next())).collect();
+            let (n, np, no) = (x.len(), p.len(), info.n_outputs());
+            let t = 0.7;
+            let lambda: Vec<f64> = (0..n).map(|_| next()).collect();
+            let (mut want_x, mut want_p) = (vec![0.0; n], vec![0.0; np]);
+            model.jacobian_x(t, &x, &p, &mut |i, j, v| want_x[j] += v * lambda[i]);
+            model.jacobian_p(t, &x, &p, &mut |i, k, v| want_p[k] += v * lambda[i]);
+            let (mut gx, mut gp) = (vec![0.0; n], vec![0.0; np]);
+            model.rhs_vjp(t, &x, &p, &lambda, &mut gx, &mut gp);
+            let close = |got: &[f64], want: &[f64], what: &str| {
+                let size = want.iter().fold(0.0f64, |m, v| m.max(v.abs())) + 1e-300;
+                for (i, (g, w)) in got.iter().zip(want).enumerate() {
+                    assert!((g - w).abs() <= 1e-12 * size, "{kind} {options:?} {what}[{i}]: {g} vs {w}");
+                }
+            };
+            close(&gx, &want_x, "lambda^T f_x");
+            close(&gp, &want_p, "lambda^T f_p");
+
+            let mu: Vec<f64> = (0..no).map(|_| next()).collect();
+            let (mut want_x, mut want_p) = (vec![0.0; n], vec![0.0; np]);
+            let (mut y, mut dy) = (vec![0.0; no], vec![0.0; no]);
+            for k in 0..n + np {
+                let (mut vx, mut vp) = (vec![0.0; n], vec![0.0; np]);
+                if k < n { vx[k] = 1.0 } else { vp[k - n] = 1.0 }
+                model.outputs_jvp(t, &x, &p, &vx, &vp, &mut y, &mut dy);
+                let product: f64 = dy.iter().zip(&mu).map(|(d, m)| d * m).sum();
+                if k < n { want_x[k] = product } else { want_p[k - n] = product }
+            }
+            let (mut gx, mut gp) = (vec![0.0; n], vec![0.0; np]);
+            model.outputs_vjp(t, &x, &p, &mu, &mut gx, &mut gp);
+            close(&gx, &want_x, "mu^T h_x");
+            close(&gp, &want_p, "mu^T h_p");
+        }
+    }
 }

@@ -10,7 +10,7 @@
 //! partial derivatives with respect to them. Constants (numbers that depend on no input) are
 //! not recorded.
 
-use std::cell::RefCell;
+use std::cell::{RefCell, UnsafeCell};
 use std::fmt;
 use std::iter::{Product, Sum};
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
@@ -37,14 +37,37 @@ struct Node {
 }
 
 thread_local! {
-    static TAPE: RefCell<Vec<Node>> = const { RefCell::new(Vec::new()) };
+    /// The tape of the current sweep. An `UnsafeCell`, not a `RefCell`: a push runs in every
+    /// arithmetic operation of a taped evaluation, and a borrow flag checked there cost a quarter
+    /// of the adjoint's time on the nozzle.
+    static TAPE: UnsafeCell<Vec<Node>> = const { UnsafeCell::new(Vec::new()) };
+    /// The adjoints of the last sweep, kept to reuse their allocation.
+    static ADJOINT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
 }
 
+#[inline]
 fn push(node: Node) -> u32 {
     TAPE.with(|t| {
-        let mut t = t.borrow_mut();
+        // SAFETY: the only references to the tape are these short-lived ones in `push`, `clear`
+        // and `with_tape`, none of which calls out while it holds one, and the tape is
+        // thread-local: no two of them exist at once.
+        let t = unsafe { &mut *t.get() };
         t.push(node);
         (t.len() - 1) as u32
+    })
+}
+
+fn clear() {
+    // SAFETY: as in `push`.
+    TAPE.with(|t| unsafe { &mut *t.get() }.clear());
+}
+
+/// Runs `f` on the tape (read only).
+fn with_tape<R>(f: impl FnOnce(&[Node]) -> R) -> R {
+    TAPE.with(|t| {
+        // SAFETY: as in `push`; `f` is the sweep, which records nothing.
+        let t = unsafe { &*t.get() };
+        f(t)
     })
 }
 
@@ -76,34 +99,36 @@ impl Rev {
 /// values to `f`, and with the numbers `f` returns and their weights (`seed(outputs)` gives the
 /// weight of each), accumulates `d(sum w_j out_j)/d input_i` into `gradient[i]`.
 pub fn gradient(values: &[f64], f: impl FnOnce(&[Rev]) -> Vec<(Rev, f64)>, gradient: &mut [f64]) {
-    TAPE.with(|t| t.borrow_mut().clear());
+    clear();
     let inputs: Vec<Rev> =
         values.iter().map(|&v| Rev { value: v, id: push(Node { a: CONSTANT, b: CONSTANT, da: 0.0, db: 0.0 }) }).collect();
     let outputs = f(&inputs);
-    TAPE.with(|t| {
-        let tape = t.borrow();
-        let mut adjoint = vec![0.0; tape.len()];
-        for (out, w) in outputs {
-            if out.id != CONSTANT {
-                adjoint[out.id as usize] += w;
+    ADJOINT.with_borrow_mut(|adjoint| {
+        with_tape(|tape| {
+            adjoint.clear();
+            adjoint.resize(tape.len(), 0.0);
+            for (out, w) in outputs {
+                if out.id != CONSTANT {
+                    adjoint[out.id as usize] += w;
+                }
             }
-        }
-        for i in (values.len()..tape.len()).rev() {
-            let g = adjoint[i];
-            if g == 0.0 {
-                continue;
+            for i in (values.len()..tape.len()).rev() {
+                let g = adjoint[i];
+                if g == 0.0 {
+                    continue;
+                }
+                let node = tape[i];
+                if node.a != CONSTANT {
+                    adjoint[node.a as usize] += g * node.da;
+                }
+                if node.b != CONSTANT {
+                    adjoint[node.b as usize] += g * node.db;
+                }
             }
-            let node = tape[i];
-            if node.a != CONSTANT {
-                adjoint[node.a as usize] += g * node.da;
+            for (g, a) in gradient.iter_mut().zip(adjoint.iter()) {
+                *g += a;
             }
-            if node.b != CONSTANT {
-                adjoint[node.b as usize] += g * node.db;
-            }
-        }
-        for (g, a) in gradient.iter_mut().zip(&adjoint) {
-            *g += a;
-        }
+        })
     });
 }
 

@@ -215,6 +215,9 @@ pub struct ProblemResiduals<'a> {
     /// [`observes_only_slow_states`]).
     interpolate_stiff: Vec<bool>,
     work: std::sync::Mutex<Stats>,
+    /// Whether the estimator gets the objective's gradient by the adjoint
+    /// (`ResidualModel::transposed_product`).
+    adjoint: bool,
     /// The same residuals at the looser warm-up tolerance (see [`ProblemResiduals::with_warm_up`]).
     warm_up: Option<Box<ProblemResiduals<'a>>>,
 }
@@ -239,8 +242,16 @@ impl<'a> ProblemResiduals<'a> {
             differentiation,
             interpolate_stiff: vec![false; problem.experiments.len()],
             work: std::sync::Mutex::new(Stats::default()),
+            adjoint: false,
             warm_up: None,
         }
+    }
+
+    /// Offers the estimator the objective's gradient by the adjoint (one backward sweep per
+    /// experiment) instead of forming the Jacobian. Call before `with_warm_up`: the twin copies it.
+    pub fn with_adjoint(mut self, adjoint: bool) -> Self {
+        self.adjoint = adjoint;
+        self
     }
 
     /// Gives the residuals a warm-up twin for the estimator (`ResidualModel::warm_up`): the same
@@ -251,7 +262,8 @@ impl<'a> ProblemResiduals<'a> {
         if rtol > self.options.rtol {
             let factor = rtol / self.options.rtol;
             let mut twin = ProblemResiduals::new(self.problem, self.methods.clone(), self.differentiation)
-                .interpolating_stiff(self.interpolate_stiff.clone());
+                .interpolating_stiff(self.interpolate_stiff.clone())
+                .with_adjoint(self.adjoint);
             twin.options = SolverOptions { rtol, atol: self.options.atol * factor, ..self.options };
             self.warm_up = Some(Box::new(twin));
         }
@@ -426,6 +438,21 @@ impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
 
     fn warm_up(&self) -> Option<&dyn crate::estimate::ResidualModel> {
         self.warm_up.as_deref().map(|w| w as &dyn crate::estimate::ResidualModel)
+    }
+
+    fn transposed_product(
+        &self,
+        theta: &[f64],
+        weights: &mut dyn FnMut(&[f64]) -> Vec<f64>,
+    ) -> Option<Result<(nalgebra::DVector<f64>, nalgebra::DVector<f64>), crate::estimate::EvaluationError>> {
+        if !self.adjoint {
+            return None;
+        }
+        Some(
+            self.residuals_and_adjoint(theta, weights)
+                .map(|(r, g)| (nalgebra::DVector::from_vec(r), nalgebra::DVector::from_vec(g)))
+                .map_err(|message| crate::estimate::EvaluationError { message }),
+        )
     }
 
     fn evaluate(&self, theta: &[f64], jacobian: bool) -> Result<crate::estimate::Evaluation, crate::estimate::EvaluationError> {

@@ -202,6 +202,8 @@ pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states
     let mut w = vec![0.0; n];
     let mut lam = vec![0.0; n];
     let mut transposed = coef.implicit.then(|| NewtonMatrix::new(n, model.sparsity().transposed()));
+    // The (h gamma, J^T) of the factorisation held by `transposed`.
+    let mut factored: Option<(f64, Vec<f64>)> = None;
     let mut next_sample = tape.samples.len();
     let fail = |t: f64, reason: FailureReason, stats: Stats| IntegrationError { t, reason, stats };
 
@@ -284,9 +286,14 @@ pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states
                     }
                     matrix.jacobian_product(kb, &mut lam);
                     add(&mut w, 1.0, &lam);
-                    stats.factorizations += 1;
-                    if matrix.factor(hg).is_err() {
-                        return Err(fail(ti, FailureReason::SingularMatrix, stats));
+                    // A model linear in x has the same J at every stage: its factorisation for
+                    // the same h gamma is the one already made.
+                    if factored.as_ref().is_none_or(|(h0, j0)| *h0 != hg || j0.as_slice() != matrix.jacobian_entries()) {
+                        stats.factorizations += 1;
+                        if matrix.factor(hg).is_err() {
+                            return Err(fail(ti, FailureReason::SingularMatrix, stats));
+                        }
+                        factored = Some((hg, matrix.jacobian_entries().to_vec()));
                     }
                     matrix.solve(&mut w);
                     for ((l, &wv), &kv) in lam.iter_mut().zip(&w).zip(kb) {

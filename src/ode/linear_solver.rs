@@ -242,6 +242,12 @@ impl NewtonMatrix {
         self.load(model, t, x, p, true)
     }
 
+    /// The loaded matrix's stored entries (dense rows or band rows), to tell whether a newly
+    /// loaded one differs from an earlier one.
+    pub fn jacobian_entries(&self) -> &[f64] {
+        &self.jacobian
+    }
+
     /// `out = A v` for the loaded matrix A (J, or J^T when loaded transposed).
     pub fn jacobian_product(&self, v: &[f64], out: &mut [f64]) {
         let n = self.n;

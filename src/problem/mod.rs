@@ -211,20 +211,35 @@ pub enum GradientKind {
     Forward,
     Adjoint,
     Fd,
+    /// Chosen by the fit from the method and the problem's size.
+    Auto,
 }
 
 impl GradientKind {
+    pub const ALL: [GradientKind; 4] = [GradientKind::Forward, GradientKind::Adjoint, GradientKind::Fd, GradientKind::Auto];
+
     pub fn name(self) -> &'static str {
         match self {
             GradientKind::Forward => "forward",
             GradientKind::Adjoint => "adjoint",
             GradientKind::Fd => "fd",
+            GradientKind::Auto => "auto",
         }
     }
 
     pub fn from_name(name: &str) -> Option<GradientKind> {
-        [GradientKind::Forward, GradientKind::Adjoint, GradientKind::Fd].into_iter().find(|g| g.name() == name)
+        GradientKind::ALL.into_iter().find(|g| g.name() == name)
     }
+}
+
+/// `[fit] method`: the local optimiser.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MethodChoice {
+    Lm,
+    Lbfgs,
+    /// Chosen by the fit from the problem's size.
+    Auto,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -232,6 +247,9 @@ pub struct FitSettings {
     pub loss: Loss,
     pub huber_delta: f64,
     pub gradient: GradientKind,
+    /// None when the file does not say: Levenberg-Marquardt, unless the gradient is the
+    /// adjoint's (which gives no Jacobian).
+    pub method: Option<MethodChoice>,
     pub starts: usize,
     pub seed: u64,
     pub max_iter: usize,
@@ -799,10 +817,18 @@ impl Loader<'_> {
             None => DEFAULT_SEED,
             Some(s) => u64::try_from(s).map_err(|_| self.invalid("fit.seed", format!("must be at least 0, got {s}")))?,
         };
+        let gradient = raw.gradient.unwrap_or(GradientKind::Forward);
+        if raw.method == Some(MethodChoice::Lm) && gradient == GradientKind::Adjoint {
+            return Err(self.invalid(
+                "fit.gradient",
+                "\"adjoint\" gives the objective's gradient, not the residuals' Jacobian that method \"lm\" needs; use method = \"lbfgs\" or \"auto\", or gradient = \"forward\"".to_string(),
+            ));
+        }
         Ok(FitSettings {
             loss: raw.loss.unwrap_or(Loss::L2),
             huber_delta,
-            gradient: raw.gradient.unwrap_or(GradientKind::Forward),
+            gradient,
+            method: raw.method,
             starts,
             seed,
             max_iter,
@@ -872,7 +898,7 @@ mod tests {
 
     #[test]
     fn gradient_names_round_trip() {
-        for g in [GradientKind::Forward, GradientKind::Adjoint, GradientKind::Fd] {
+        for g in GradientKind::ALL {
             assert_eq!(GradientKind::from_name(g.name()), Some(g));
         }
         assert_eq!(GradientKind::from_name("backward"), None);

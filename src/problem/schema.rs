@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use serde::Deserialize;
 
-use super::{GradientKind, Loss, Scale};
+use super::{GradientKind, Loss, MethodChoice, Scale};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -109,6 +109,7 @@ pub struct RawFit {
     pub loss: Option<Loss>,
     pub huber_delta: Option<f64>,
     pub gradient: Option<GradientKind>,
+    pub method: Option<MethodChoice>,
     pub starts: Option<i64>,
     pub seed: Option<i64>,
     pub max_iter: Option<i64>,

@@ -27,6 +27,8 @@ struct FitJson<'a> {
     stiffness: Stiffness<'a>,
     gradient: &'a str,
     wall_s: Option<f64>,
+    method: &'a str,
+    method_reason: &'a str,
     // Extras.
     title: &'a str,
     fixed: Vec<Fixed<'a>>,
@@ -261,6 +263,8 @@ pub fn render(s: &FitSummary) -> Result<String, ReportError> {
         stiffness,
         gradient: &s.gradient,
         wall_s: num(s.counters.wall_s),
+        method: &s.method,
+        method_reason: &s.method_reason,
         title: &s.title,
         fixed: s.fixed.iter().map(|f| Fixed { name: &f.name, value: num(f.value), unit: &f.unit }).collect(),
         constraints: s

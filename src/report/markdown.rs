@@ -92,6 +92,7 @@ fn summary(out: &mut String, s: &FitSummary) -> fmt::Result {
             vec!["states".into(), or_none(states)],
             vec!["loss".into(), s.goodness.loss.clone()],
             vec!["gradient".into(), s.gradient.clone()],
+            vec!["optimiser".into(), format!("{} ({})", s.method, s.method_reason)],
         ],
     )?;
 
@@ -430,7 +431,10 @@ fn counters(out: &mut String, s: &FitSummary) -> fmt::Result {
         out,
         &["counter", "value"],
         &[
-            vec!["Levenberg-Marquardt iterations".into(), c.lm_iterations.to_string()],
+            vec![
+                if s.method == "lbfgs" { "L-BFGS iterations" } else { "Levenberg-Marquardt iterations" }.into(),
+                c.lm_iterations.to_string(),
+            ],
             vec!["residual evaluations".into(), c.residual_evals.to_string()],
             vec!["Jacobian evaluations (objective)".into(), c.jacobian_evals.to_string()],
             vec!["gradient".into(), s.gradient.clone()],

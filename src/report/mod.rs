@@ -86,6 +86,9 @@ pub struct FitSummary {
     pub counters: Counters,
     /// "forward" | "adjoint" | "fd".
     pub gradient: String,
+    /// The local optimiser, "lm" | "lbfgs", and why it was chosen.
+    pub method: String,
+    pub method_reason: String,
 }
 
 /// An estimated parameter (a model parameter, an initial state "x0.<state>" or a noise level
@@ -530,6 +533,8 @@ pub(crate) mod tests {
                 warm_up: Some(WarmUpCounters { rtol: 1e-5, atol: 1e-7, lm_iterations: 15, residual_evals: 40, jacobian_evals: 16, steps: 900 }),
             },
             gradient: "forward".into(),
+            method: "lm".into(),
+            method_reason: "the default".into(),
         }
     }
 

@@ -222,6 +222,8 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
             }),
         },
         gradient: run.gradient.name().to_string(),
+        method: run.optimiser.method.name().to_string(),
+        method_reason: run.optimiser.reason.clone(),
     }
 }
 
