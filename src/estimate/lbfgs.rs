@@ -14,8 +14,9 @@
 //!    is feasible; for a log parameter in a constraint a trial point is projected again. When p
 //!    is no descent direction (g'p >= 0, which the projection can cause at an active bound), the
 //!    memory is dropped and the projected steepest-descent direction is used instead;
-//! 3. backtracking with Armijo's condition F(theta + t p) <= F + c1 t g'p, t halved (quartered
-//!    after a failed evaluation, which counts as a rejected trial, not a failure).
+//! 3. backtracking with Armijo's condition F(z_t) <= F + c1 g'(z_t - theta) at the trial point
+//!    z_t = theta + t p (projected again when a log parameter's constraint bends away), t halved
+//!    (quartered after a failed evaluation, which counts as a rejected trial, not a failure).
 //!
 //! A pair is kept only with positive curvature, s'y > 1e-12 |s| |y| (a projected step can give
 //! any sign), so H stays positive definite. Projection rather than a QP on the quasi-Newton
@@ -203,14 +204,19 @@ where
         let mut p = self.feasible_direction(&theta, &self.direction(&g));
         if !p.as_ref().is_some_and(|p| g.dot(p) < 0.0) {
             self.pairs.clear();
-            p = self.feasible_direction(&theta, &self.direction(&g));
+            // Projected steepest descent, shortened until its projection descends: along an
+            // active constraint that bends in theta (a log parameter's), a long step projects
+            // to a point beyond the minimum along it.
+            let d = self.direction(&g);
+            p = (0..MAX_BACKTRACKS)
+                .map(|k| self.feasible_direction(&theta, &(&d * 0.25f64.powi(k as i32))))
+                .find(|p| p.as_ref().is_some_and(|p| g.dot(p) < 0.0))
+                .flatten();
         }
         let Some(p) = p.filter(|p| g.dot(p) < 0.0) else {
             self.stop = Some(Termination::NoReduction);
             return Ok((state, None));
         };
-        let slope = g.dot(&p);
-
         let mut t = 1.0;
         let mut accepted = None;
         for _ in 0..MAX_BACKTRACKS {
@@ -224,10 +230,17 @@ where
                     }
                 }
             }
+            // Armijo along the displacement actually taken: a projected trial point is not
+            // theta + t p.
+            let decrease = g.dot(&(&trial - &theta));
+            if !(decrease < 0.0) {
+                t *= 0.5;
+                continue;
+            }
             self.evaluations += 1;
             match problem.apply(&trial) {
                 Ok((c, gn)) if c.is_finite() && gn.iter().all(|v| v.is_finite()) => {
-                    if c <= cost + ARMIJO * t * slope {
+                    if c <= cost + ARMIJO * decrease {
                         accepted = Some((trial, c, gn));
                         break;
                     }

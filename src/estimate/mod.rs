@@ -1504,6 +1504,10 @@ mod tests {
     /// min (p1 - 3)^2 + (p2 - 1)^2 subject to p2 - p1 >= 0: the projection of (3, 1) onto the line
     /// p1 = p2 is (2, 2).
     fn constrained_fit(scale1: Scale, initial: [f64; 2]) -> (Estimate, Vec<Vec<f64>>) {
+        constrained_fit_with(scale1, initial, Method::Lm)
+    }
+
+    fn constrained_fit_with(scale1: Scale, initial: [f64; 2], method: Method) -> (Estimate, Vec<Vec<f64>>) {
         let model = Analytic::new(
             2,
             2,
@@ -1525,6 +1529,7 @@ mod tests {
             label: "p2 - p1 >= 0".into(),
         }];
         config.starts = 4;
+        config.method = method;
         let fit = estimate(&model, &config, &quiet).unwrap();
         let visited = model.visited.lock().unwrap().clone();
         (fit, visited)
@@ -1977,5 +1982,59 @@ mod tests {
         assert!(e.to_string().contains("step tolerance"));
         let e = with(&|c| c.loss = Loss::Huber { delta: -1.0 });
         assert!(e.to_string().contains("huber delta"));
+    }
+
+    /// L-BFGS (on J^T psi, the Analytic model has no adjoint) ends at LM's minimum of the decay:
+    /// it stops at a relative reduction of 1e-10, which leaves theta about 1e-4 standard errors
+    /// from the minimum (F = 49 rises by dtheta^2 / (2 SE^2)); the uncertainty comes from the
+    /// Jacobian formed at its end, so it matches LM's to the same order.
+    #[test]
+    fn lbfgs_reaches_the_lm_minimum_with_the_same_uncertainty() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        let model = decay_model(t.clone(), y, 0.02, f64::INFINITY);
+        let lm = estimate(&model, &decay_config(t.len()), &quiet).unwrap();
+        let mut config = decay_config(t.len());
+        config.method = Method::Lbfgs;
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        assert!(fit.best.converged, "{}", fit.best.termination);
+        for (k, q) in lm.uncertainty.parameters.iter().enumerate() {
+            assert!((fit.best.p[k] - lm.best.p[k]).abs() <= 1e-3 * q.std_error, "{}: {} vs {}", q.name, fit.best.p[k], lm.best.p[k]);
+            let se = fit.uncertainty.parameters[k].std_error;
+            assert!((se - q.std_error).abs() <= 1e-3 * q.std_error, "{}: SE {se} vs {}", q.name, q.std_error);
+        }
+        assert!((fit.best.objective - lm.best.objective).abs() <= 1e-8 * lm.best.objective);
+    }
+
+    #[test]
+    fn lbfgs_records_a_failing_region_and_goes_on() {
+        let (t, y) = decay_data(2.0, 0.5, 0.02, 11);
+        let model = decay_model(t.clone(), y, 0.02, 2.0);
+        let mut config = decay_config(t.len());
+        config.starts = 12;
+        config.method = Method::Lbfgs;
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let failed = fit.starts.iter().filter(|s| s.outcome.is_err()).count();
+        assert!(failed > 0 && failed == fit.multistart.failed);
+        assert!(fit.starts.iter().filter(|s| s.outcome.is_err()).all(|s| s.start[1] > 2.0));
+        assert!((fit.best.p[1] - 0.5).abs() <= 3.0 * fit.uncertainty.parameters[1].std_error);
+    }
+
+    /// The active linear constraint of `active_linear_constraint_holds_at_every_iterate` under
+    /// L-BFGS: every evaluated point keeps it to 1e-9, and the minimum on it is reached. The
+    /// objective test stops at a step reducing F (= 200) by <= 2e-8; a quasi-Newton step removes
+    /// a fraction of the gap left, not all of it as LM's near the minimum: with the gap up to ten
+    /// such reductions, F rising 100 s^2 along the line leaves s <= sqrt(2e-7 / 100) ~ 4.5e-5.
+    #[test]
+    fn lbfgs_keeps_an_active_constraint_at_every_iterate() {
+        for (scale1, initial) in [(Scale::Lin, [1.0, 4.0]), (Scale::Log10, [3.0, 1.0])] {
+            let (fit, visited) = constrained_fit_with(scale1, initial, Method::Lbfgs);
+            let p = &fit.best.p;
+            assert!((p[1] - p[0]).abs() <= 1e-9 && (p[0] - 2.0).abs() < 4.5e-5, "{scale1:?}: {p:?}: {}", fit.best.termination);
+            for q in &visited {
+                assert!(q[1] - q[0] >= -1e-9, "{scale1:?} visited {q:?}");
+                // The bounds hold in the optimiser's scale; 10^log10(5) may round one ulp above 5.
+                assert!(q[0] >= 0.5 * (1.0 - 1e-15) && q[0] <= 5.0 * (1.0 + 1e-15) && q[1] >= 0.0 && q[1] <= 5.0, "{q:?}");
+            }
+        }
     }
 }
