@@ -6,7 +6,8 @@ use std::time::Instant;
 
 use crate::estimate::profile::ParameterProfile;
 use crate::estimate::{
-    self, Estimate, EstimationConfig, EstimationError, LinearInequality, Loss, NoiseGroups, ParameterSpace,
+    self, Estimate, EstimationConfig, EstimationError, LinearInequality, Loss, NoiseGroups, ParameterSpace, Regularization,
+    WeightRule,
 };
 use crate::objective::{self, Differentiation, Layout, Prediction, ProblemResiduals};
 use crate::ode::{Method, Stats};
@@ -137,7 +138,7 @@ fn fit_then<T>(
         .with_warm_up();
     let starts = overrides.starts.unwrap_or(problem.fit.starts);
     let seed = overrides.seed.unwrap_or(problem.fit.seed);
-    let config = configuration(problem, &residual_model, starts, seed);
+    let config = configuration(problem, &residual_model, starts, seed)?;
     let estimate = estimate::estimate(&residual_model, &config, progress)?;
 
     let predictions = residual_model.predictions(&estimate.best.p, false).map_err(FitError::Final)?;
@@ -167,7 +168,12 @@ fn fit_then<T>(
 }
 
 /// The estimator's view of the problem: parameter spaces, constraints, loss, noise groups.
-fn configuration(problem: &Problem, residuals: &ProblemResiduals, starts: usize, seed: u64) -> EstimationConfig {
+fn configuration(
+    problem: &Problem,
+    residuals: &ProblemResiduals,
+    starts: usize,
+    seed: u64,
+) -> Result<EstimationConfig, EstimationError> {
     let estimated = problem.estimated();
     let parameters: Vec<ParameterSpace> = estimated
         .iter()
@@ -196,7 +202,24 @@ fn configuration(problem: &Problem, residuals: &ProblemResiduals, starts: usize,
     config.seed = seed;
     config.max_iter = problem.fit.max_iter;
     config.warm_up = problem.fit.warm_up;
-    config
+    if let Some(r) = &problem.fit.regularization {
+        // "auto" starts its search from a weight of its own (weight 0 here asks for it).
+        let weight = r.weight.unwrap_or(0.0);
+        let n = config.parameters.len();
+        let penalty = match r.kind {
+            problem::RegularizationKind::Smoothness => Regularization::smoothness(n, r.groups.clone(), weight),
+            problem::RegularizationKind::Ridge => {
+                let scales: Vec<estimate::Scale> = config.parameters.iter().map(|q| q.scale).collect();
+                let p0: Vec<f64> = config.parameters.iter().map(|q| q.initial).collect();
+                Regularization::ridge(&estimate::scale::to_optimiser(&scales, &p0), weight)
+            }
+        };
+        config.regularization = Some(
+            penalty.map_err(|e| EstimationError::Invalid(format!("fit.regularization: {e}")))?,
+        );
+        config.weight_rule = r.weight.is_none().then_some(WeightRule::Discrepancy);
+    }
+    Ok(config)
 }
 
 /// `sum c_i p_i (>= | <=) b` as `a . theta >= b` over the estimated parameters; fixed listed

@@ -8,7 +8,11 @@
 //! - `bounded_step`: the step QP (clarabel) keeping iterates inside bounds and constraints;
 //! - `levenberg_marquardt`: LM as an argmin `Solver`;
 //! - `multistart`: the start design and the parallel runs;
-//! - `uncertainty`: Fisher information, covariance, Wald intervals, identifiability.
+//! - `uncertainty`: Fisher information, covariance, Wald intervals, identifiability;
+//! - `regularization`: an optional Tikhonov penalty w |L theta - b|^2 (smoothness of parameter
+//!   fields, or ridge), appended to the residuals as sqrt(w) (L theta - b) so that LM minimises
+//!   chi^2 + penalty; its curvature w L^T L enters the covariance as a Gaussian prior would;
+//! - `discrepancy`: the choice of the penalty's weight by Morozov's discrepancy principle.
 //!
 //! Noise scales marked "estimate" are maximum-likelihood parameters, one per residual group: the
 //! caller passes raw residuals e (sigma 1) for such groups; LM on theta with the scales fixed
@@ -28,9 +32,11 @@
 //! phase at its own start point.
 
 pub mod bounded_step;
+pub mod discrepancy;
 pub mod levenberg_marquardt;
 pub mod multistart;
 pub mod profile;
+pub mod regularization;
 pub mod robust;
 pub mod scale;
 pub mod uncertainty;
@@ -40,7 +46,9 @@ use nalgebra::{DMatrix, DVector};
 
 use bounded_step::FeasibleSet;
 use levenberg_marquardt::{LevenbergMarquardt, LmState, Termination};
+pub use discrepancy::{WeightChoice, WeightRule};
 pub use multistart::Design;
+pub use regularization::Regularization;
 pub use robust::{Loss, HUBER_DELTA};
 pub use scale::Scale;
 pub use uncertainty::{ParameterUncertainty, Uncertainty};
@@ -146,6 +154,11 @@ pub struct EstimationConfig {
     pub tolerances: Tolerances,
     /// Whether starts begin on the model's warm-up twin, when it has one.
     pub warm_up: bool,
+    /// A penalty added to the data objective (l2 loss only); its weight is used as given, or is
+    /// the first trial of `weight_rule`.
+    pub regularization: Option<Regularization>,
+    /// When set, the penalty's weight is chosen by this rule (see `discrepancy`).
+    pub weight_rule: Option<WeightRule>,
 }
 
 impl EstimationConfig {
@@ -163,6 +176,8 @@ impl EstimationConfig {
             max_iter: 200,
             tolerances: Tolerances::default(),
             warm_up: true,
+            regularization: None,
+            weight_rule: None,
         }
     }
 }
@@ -209,11 +224,14 @@ pub struct LocalFit {
     pub objective: f64,
     /// sum phi(r_i) of the loss at the end.
     pub loss_value: f64,
-    /// Weighted residuals (with the estimated noise scales).
+    /// The regularisation penalty at the end (0 without one); included in `objective`, not in
+    /// `loss_value`.
+    pub penalty: f64,
+    /// Weighted data residuals (with the estimated noise scales; no penalty rows).
     pub residuals: Vec<f64>,
-    /// Gradient of the loss in the optimiser's scale.
+    /// Gradient of the minimised objective (loss plus penalty) in the optimiser's scale.
     pub gradient: Vec<f64>,
-    /// Jacobian of the weighted residuals in the optimiser's scale.
+    /// Jacobian of the weighted data residuals in the optimiser's scale (no penalty rows).
     pub jacobian: DMatrix<f64>,
     /// Estimated noise scale of each group (1.0 for groups with fixed sigma).
     pub noise_scales: Vec<f64>,
@@ -263,9 +281,28 @@ pub struct ConstraintValue {
     pub active: bool,
 }
 
+/// The penalty of a regularised fit at its estimate, beside the data misfit.
+#[derive(Debug, Clone)]
+pub struct RegularizationOutcome {
+    pub kind: regularization::Kind,
+    pub weight: f64,
+    /// Parameter index ranges of the smoothness groups.
+    pub groups: Vec<std::ops::Range<usize>>,
+    pub penalty: f64,
+    /// The data objective alone (chi^2 for l2 with fixed sigma).
+    pub data_objective: f64,
+    /// tr((J^T J + w L^T L)^-1 J^T J): how many parameters the data determine (Hansen 2010,
+    /// sec. 5.4); the number of estimated parameters without a penalty.
+    pub effective_parameters: f64,
+    /// How the weight was chosen, when it was.
+    pub choice: Option<WeightChoice>,
+}
+
 #[derive(Debug, Clone)]
 pub struct Goodness {
     pub loss: &'static str,
+    /// The data objective: without the regularisation penalty (which `LocalFit::objective`
+    /// includes), so that AIC and BIC are those of the data misfit.
     pub objective: f64,
     pub minus_two_log_likelihood: f64,
     pub n: usize,
@@ -305,6 +342,7 @@ pub struct Estimate {
     pub counters: Counters,
     /// The part of `counters` spent on the warm-up twin.
     pub warm_up_counters: Counters,
+    pub regularization: Option<RegularizationOutcome>,
 }
 
 /// Starts within this relative distance (max(1, |best|)) of the best objective count as reaching
@@ -326,6 +364,18 @@ pub fn estimate(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Estimate, EstimationError> {
     validate(model, config)?;
+    match config.weight_rule {
+        Some(rule) => discrepancy::choose(model, config, rule, progress),
+        None => estimate_at_weight(model, config, progress),
+    }
+}
+
+/// The multistart fit with the penalty's weight as configured (`weight_rule` ignored).
+pub(crate) fn estimate_at_weight(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Estimate, EstimationError> {
     let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
     let lower = scale::to_optimiser(
         &scales,
@@ -430,6 +480,7 @@ pub fn estimate(
         &best.jacobian,
         &DVector::from_column_slice(&best.residuals),
         config.loss,
+        config.regularization.as_ref().map(|r| r.precision()).as_ref(),
     );
     let noise = noise_estimates(config, &best);
     let lhs = feasible.constraint_lhs(&DVector::from_column_slice(&best.theta));
@@ -445,6 +496,15 @@ pub fn estimate(
         })
         .collect();
     let goodness = goodness(config, &best, noise.len());
+    let regularization = config.regularization.as_ref().map(|r| RegularizationOutcome {
+        kind: r.kind(),
+        weight: r.weight(),
+        groups: r.groups().to_vec(),
+        penalty: best.penalty,
+        data_objective: goodness.objective,
+        effective_parameters: uncertainty.effective_parameters,
+        choice: None,
+    });
     Ok(Estimate {
         best,
         starts,
@@ -455,6 +515,7 @@ pub fn estimate(
         goodness,
         counters,
         warm_up_counters,
+        regularization,
     })
 }
 
@@ -545,6 +606,27 @@ fn validate(model: &dyn ResidualModel, config: &EstimationConfig) -> Result<(), 
             )));
         }
     }
+    if let Some(r) = &config.regularization {
+        dimension("parameters of the regularisation", np, r.n_params())?;
+        if config.loss != Loss::L2 {
+            return Err(EstimationError::Invalid(format!(
+                "regularisation needs the l2 loss (the penalty rows are squares), not {}",
+                config.loss.name()
+            )));
+        }
+    }
+    if config.weight_rule.is_some() {
+        if config.regularization.is_none() {
+            return Err(EstimationError::Invalid("a weight rule needs a regularisation".into()));
+        }
+        if noise_estimated(config) {
+            return Err(EstimationError::Invalid(
+                "an automatic regularisation weight (discrepancy principle) needs known noise sigmas, \
+                 and a sigma is estimated: give every sigma or a numeric weight"
+                    .into(),
+            ));
+        }
+    }
     if config.starts == 0 || config.max_iter == 0 {
         return Err(EstimationError::Invalid(
             "starts and max_iter must be at least 1".into(),
@@ -573,6 +655,8 @@ struct WeightedResiduals<'a> {
     model: &'a dyn ResidualModel,
     scales: &'a [Scale],
     divisor: Vec<f64>,
+    /// Its rows sqrt(w) (L theta - b) follow the data residuals.
+    regularization: Option<&'a Regularization>,
     /// The Jacobian (natural units) computed with the latest residuals, and where.
     jacobian_cache: std::sync::Mutex<Option<(DVector<f64>, DMatrix<f64>)>>,
 }
@@ -614,8 +698,14 @@ impl Operator for WeightedResiduals<'_> {
         if let Some(j) = &e.jacobian {
             *self.jacobian_cache.lock().unwrap_or_else(|p| p.into_inner()) = Some((theta.clone(), j.clone()));
         }
-        Ok(e.residuals
-            .component_div(&DVector::from_column_slice(&self.divisor)))
+        let data = e.residuals.component_div(&DVector::from_column_slice(&self.divisor));
+        Ok(match self.regularization {
+            None => data,
+            Some(reg) => {
+                let rows = reg.rows(theta.as_slice());
+                DVector::from_iterator(data.len() + rows.len(), data.iter().chain(rows.iter()).copied())
+            }
+        })
     }
 }
 
@@ -643,9 +733,16 @@ impl Jacobian for WeightedResiduals<'_> {
             return Err(argmin::core::Error::msg("the Jacobian is not finite"));
         }
         let dp = scale::derivatives(self.scales, theta.as_slice());
-        Ok(DMatrix::from_fn(n, m, |i, k| {
-            j[(i, k)] * dp[k] / self.divisor[i]
-        }))
+        let data = DMatrix::from_fn(n, m, |i, k| j[(i, k)] * dp[k] / self.divisor[i]);
+        Ok(match self.regularization {
+            None => data,
+            Some(reg) => {
+                let rows = reg.row_jacobian();
+                let mut both = data.resize_vertically(n + rows.nrows(), 0.0);
+                both.rows_mut(n, rows.nrows()).copy_from(&rows);
+                both
+            }
+        })
     }
 }
 
@@ -695,6 +792,7 @@ fn local_fit(
         model,
         scales: &scales,
         divisor: vec![1.0; n],
+        regularization: config.regularization.as_ref(),
         jacobian_cache: std::sync::Mutex::new(None),
     };
     let mut counters = Counters::default();
@@ -704,7 +802,7 @@ fn local_fit(
         update_noise(
             config.loss,
             &estimated,
-            raw.as_slice(),
+            &raw.as_slice()[..n],
             &mut noise_scales,
             &mut problem.divisor,
         )?;
@@ -849,8 +947,13 @@ fn finish(
     state: &LmState,
 ) -> LocalFit {
     let loss = config.loss;
-    let loss_value = loss.objective(r.as_slice());
+    // Rows past the data are the penalty's (l2 only: their psi is 2 r, their loss r^2).
+    let n = config.sigma.len();
     let gradient = j.tr_mul(&r.map(|v| loss.psi(v)));
+    let penalty = r.rows(n, r.len() - n).norm_squared();
+    let r = r.rows(0, n).into_owned();
+    let j = j.rows(0, n).into_owned();
+    let loss_value = loss.objective(r.as_slice());
     let termination = match (stop, state.get_termination_reason()) {
         (Some(t), _) => t.text().to_string(),
         (None, Some(reason)) => reason.text().to_string(),
@@ -864,12 +967,13 @@ fn finish(
         robust::minus_two_log_likelihood(loss, r.as_slice(), &sigma)
     } else {
         loss_value
-    };
+    } + penalty;
     LocalFit {
         p: scale::to_natural(scales, theta.as_slice()),
         theta: theta.as_slice().to_vec(),
         objective,
         loss_value,
+        penalty,
         residuals: r.as_slice().to_vec(),
         gradient: gradient.as_slice().to_vec(),
         jacobian: j,
@@ -939,7 +1043,7 @@ fn goodness(config: &EstimationConfig, best: &LocalFit, n_noise: usize) -> Goodn
     let aic = m2ll + 2.0 * kf;
     Goodness {
         loss: config.loss.name(),
-        objective: best.objective,
+        objective: best.objective - best.penalty,
         minus_two_log_likelihood: m2ll,
         n,
         k,

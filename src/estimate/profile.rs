@@ -65,6 +65,13 @@ pub fn profile(
     // The parameters' profiles are independent: they run in parallel, each the same whatever the
     // number of threads, and come back in parameter order.
     progress(0);
+    // The profiles of a regularised fit use the weight the fit used (chosen, when by a rule).
+    let mut config = config.clone();
+    if let (Some(r), Some(outcome)) = (&config.regularization, &fit.regularization) {
+        config.regularization = Some(r.with_weight(outcome.weight).map_err(|e| EstimationError::Invalid(e.to_string()))?);
+        config.weight_rule = None;
+    }
+    let config = &config;
     let done = AtomicUsize::new(0);
     (0..config.parameters.len())
         .into_par_iter()
@@ -90,7 +97,7 @@ fn profile_one(model: &dyn ResidualModel, config: &EstimationConfig, fit: &Estim
     let centre = ProfilePoint {
         value: fit.best.p[k],
         objective: fit.best.objective,
-        minus_two_log_likelihood: fit.goodness.minus_two_log_likelihood,
+        minus_two_log_likelihood: fit.goodness.minus_two_log_likelihood + fit.best.penalty,
     };
     let mut points = vec![(theta_hat, centre.clone())];
     let mut notes = Vec::new();
@@ -175,10 +182,15 @@ fn point_fit(
     start: &[f64],
 ) -> Result<(ProfilePoint, Vec<f64>), String> {
     let held = HeldParameter::new(model, k, value);
+    // A regularised fit is profiled on -2 ln L + penalty (the -2 log posterior of the penalty
+    // read as a prior), the held parameter's terms of the penalty moving into its offset.
+    let theta_k = scale::to_optimiser(&[config.parameters[k].scale], &[value])[0];
+    let regularization = config.regularization.as_ref().map(|r| r.hold(k, theta_k));
     if config.parameters.len() == 1 {
         let e = held.evaluate(&[], false).map_err(|e| e.message)?;
         let (objective, m2ll) = super::objective_of(config, e.residuals.as_slice())?;
-        return Ok((ProfilePoint { value, objective, minus_two_log_likelihood: m2ll }, vec![value]));
+        let penalty = regularization.as_ref().map_or(0.0, |r| r.penalty(&[]));
+        return Ok((ProfilePoint { value, objective: objective + penalty, minus_two_log_likelihood: m2ll + penalty }, vec![value]));
     }
     let reduced = EstimationConfig {
         parameters: config
@@ -198,12 +210,15 @@ fn point_fit(
             })
             .collect(),
         starts: 1,
+        regularization,
+        weight_rule: None,
         ..config.clone()
     };
     let e = estimate(&held, &reduced, &|_| {}).map_err(|e| e.to_string())?;
     let mut p = e.best.p.clone();
     p.insert(k, value);
-    Ok((ProfilePoint { value, objective: e.best.objective, minus_two_log_likelihood: e.goodness.minus_two_log_likelihood }, p))
+    let m2ll = e.goodness.minus_two_log_likelihood + e.best.penalty;
+    Ok((ProfilePoint { value, objective: e.best.objective, minus_two_log_likelihood: m2ll }, p))
 }
 
 /// `model` with parameter `k` held at `value`: the residuals of the others.

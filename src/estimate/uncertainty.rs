@@ -12,6 +12,15 @@
 //!   B = J' diag(psi(r)^2) J (Huber 1981, sec. 7.6), which stays valid when the noise is not
 //!   Gaussian.
 //!
+//! Regularised fits (l2 only): the penalty w |L theta - b|^2 is read as a Gaussian prior with
+//! -2 ln prior = penalty, and the covariance is the posterior one of the linearised problem,
+//! (J'J + w L'L)^-1 (Tarantola 2005, eq. 3.38; Hansen 2010, sec. 5.6). It is chosen over the
+//! frequentist sandwich (J'J + wL'L)^-1 J'J (J'J + wL'L)^-1, which only measures the noise's
+//! spread of the estimate around its biased mean: for an ill-posed field the bias from the
+//! smoothing is of the same order as that spread, and only the posterior covariance covers it
+//! (the band is wider where the data say little and the prior decides). The condition number
+//! and the weakest direction are then those of the posterior precision J'J + w L'L.
+//!
 //! Natural units: SE_p = |dp/dtheta| SE_theta (delta method); the 95% interval is
 //! theta +- 1.96 SE_theta mapped through p(theta), hence asymmetric for log parameters.
 
@@ -54,7 +63,8 @@ pub struct ParameterUncertainty {
 #[derive(Debug, Clone)]
 pub struct Uncertainty {
     pub parameters: Vec<ParameterUncertainty>,
-    /// Fisher information J'J in the optimiser's scale.
+    /// Fisher information J'J in the optimiser's scale (plus the prior precision w L'L when
+    /// regularised).
     pub fisher: DMatrix<f64>,
     /// Covariance in the optimiser's scale.
     pub covariance: DMatrix<f64>,
@@ -65,6 +75,9 @@ pub struct Uncertainty {
     pub weakest_direction: Vec<f64>,
     /// Which covariance the standard errors use.
     pub covariance_kind: String,
+    /// tr(cov J'J): the effective number of parameters the data determine; the number of
+    /// parameters without a prior (NaN when the covariance is singular).
+    pub effective_parameters: f64,
     pub warnings: Vec<String>,
 }
 
@@ -83,9 +96,14 @@ pub fn analyse(
     j: &DMatrix<f64>,
     r: &DVector<f64>,
     loss: Loss,
+    prior: Option<&DMatrix<f64>>,
 ) -> Uncertainty {
     let n = theta.len();
-    let fisher = j.tr_mul(j);
+    let data_fisher = j.tr_mul(j);
+    let fisher = match prior {
+        Some(p) => &data_fisher + p,
+        None => data_fisher.clone(),
+    };
     let eigen = SymmetricEigen::new(fisher.clone());
     let (mut kmin, mut kmax) = (0, 0);
     for k in 0..n {
@@ -116,6 +134,12 @@ pub fn analyse(
     };
     let mut warnings = vec![];
     let (mut covariance, covariance_kind) = match loss {
+        Loss::L2 if prior.is_some() => (
+            inverse(&eigen, singular),
+            "posterior covariance (J'J + w L'L)^-1 of the Gaussian likelihood with the \
+             regularisation read as a Gaussian prior"
+                .to_string(),
+        ),
         Loss::L2 => (
             inverse(&eigen, singular),
             "Fisher information (J'J)^-1 of the Gaussian likelihood".to_string(),
@@ -203,6 +227,7 @@ pub fn analyse(
             covariance[(a, b)] / (covariance[(a, a)] * covariance[(b, b)]).sqrt()
         }
     });
+    let effective_parameters = if singular { f64::NAN } else { (&covariance * &data_fisher).trace() };
     Uncertainty {
         parameters,
         fisher,
@@ -211,6 +236,7 @@ pub fn analyse(
         condition_number,
         weakest_direction,
         covariance_kind,
+        effective_parameters,
         warnings,
     }
 }
@@ -259,7 +285,7 @@ mod tests {
             upper: &[10.0, 3.0],
         };
         let theta = DVector::from_vec(vec![1.0, 0.0]);
-        let u = analyse(&info, &theta, &j, &r, Loss::L2);
+        let u = analyse(&info, &theta, &j, &r, Loss::L2, None);
         assert!((u.covariance[(0, 0)] - 5.0 / 6.0).abs() < 1e-14);
         assert!((u.covariance[(0, 1)] + 0.5).abs() < 1e-14);
         assert!((u.correlation[(0, 1)] + 0.5 / (5.0f64 / 6.0 * 0.5).sqrt()).abs() < 1e-14);
@@ -288,7 +314,7 @@ mod tests {
             lower: &[-3.0; 2],
             upper: &[3.0; 2],
         };
-        let u = analyse(&info, &DVector::zeros(2), &j, &r, Loss::L2);
+        let u = analyse(&info, &DVector::zeros(2), &j, &r, Loss::L2, None);
         assert!(u.condition_number > CONDITION_WARNING);
         let w = &u.weakest_direction;
         assert!((w[0].abs() - 0.5f64.sqrt()).abs() < 1e-6 && (w[0] + w[1]).abs() < 1e-6);
@@ -311,8 +337,8 @@ mod tests {
             upper: &[9.0; 2],
         };
         let theta = DVector::zeros(2);
-        let h = analyse(&info, &theta, &j, &r, Loss::Huber { delta: 1.345 });
-        let f = analyse(&info, &theta, &j, &r, Loss::L2);
+        let h = analyse(&info, &theta, &j, &r, Loss::Huber { delta: 1.345 }, None);
+        let f = analyse(&info, &theta, &j, &r, Loss::L2, None);
         assert!((&h.covariance - &f.covariance).amax() < 1e-14);
         assert!(h.covariance_kind.contains("sandwich"));
     }

@@ -227,7 +227,7 @@ impl GradientKind {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct FitSettings {
     pub loss: Loss,
     pub huber_delta: f64,
@@ -238,6 +238,23 @@ pub struct FitSettings {
     /// Whether each start begins with LM on residuals integrated at a looser tolerance
     /// (`estimate`'s warm-up phase); default true.
     pub warm_up: bool,
+    pub regularization: Option<RegularizationSettings>,
+}
+
+/// `[fit] regularization`, resolved against the estimated parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegularizationSettings {
+    pub kind: RegularizationKind,
+    /// None: "auto" (chosen by the discrepancy principle).
+    pub weight: Option<f64>,
+    /// Smoothness groups as index ranges into [`Problem::estimated`], in file order.
+    pub groups: Vec<std::ops::Range<usize>>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RegularizationKind {
+    Smoothness,
+    Ridge,
 }
 
 /// A regression target of `ident check`: an estimated parameter or `sigma.<output>`.
@@ -450,7 +467,7 @@ impl Loader<'_> {
         let constraints = self.constraints(&parameters, raw.constraints)?;
         let experiments = self.experiments(&raw.model.kind, &options, &constants, &parameters, raw.experiments)?;
         let solver = self.solver(raw.solver)?;
-        let fit = self.fit(raw.fit)?;
+        let fit = self.fit(raw.fit, &parameters, &experiments)?;
         let report_out = match raw.report.and_then(|r| r.out) {
             Some(out) if out.is_empty() => return Err(self.invalid("report.out", "must not be empty")),
             Some(out) => Some(tidy(&self.dir.join(out))),
@@ -781,7 +798,12 @@ impl Loader<'_> {
         Ok(SolverSettings { integrator, rtol, atol })
     }
 
-    fn fit(&self, raw: schema::RawFit) -> Result<FitSettings, ProblemError> {
+    fn fit(&self, raw: schema::RawFit, parameters: &[Parameter], experiments: &[Experiment]) -> Result<FitSettings, ProblemError> {
+        let loss = raw.loss.unwrap_or(Loss::L2);
+        let regularization = match raw.regularization {
+            None => None,
+            Some(r) => Some(self.regularization(r, loss, parameters, experiments)?),
+        };
         let huber_delta = self.finite(|| "fit.huber_delta".to_string(), raw.huber_delta.unwrap_or(DEFAULT_HUBER_DELTA))?;
         if huber_delta <= 0.0 {
             return Err(self.invalid("fit.huber_delta", format!("must be positive, got {huber_delta}")));
@@ -800,14 +822,103 @@ impl Loader<'_> {
             Some(s) => u64::try_from(s).map_err(|_| self.invalid("fit.seed", format!("must be at least 0, got {s}")))?,
         };
         Ok(FitSettings {
-            loss: raw.loss.unwrap_or(Loss::L2),
+            loss,
             huber_delta,
             gradient: raw.gradient.unwrap_or(GradientKind::Forward),
             starts,
             seed,
             max_iter,
             warm_up: raw.warm_up.unwrap_or(true),
+            regularization,
         })
+    }
+
+    fn regularization(
+        &self,
+        raw: schema::RawRegularization,
+        loss: Loss,
+        parameters: &[Parameter],
+        experiments: &[Experiment],
+    ) -> Result<RegularizationSettings, ProblemError> {
+        let key = "fit.regularization";
+        let kind = match raw.kind.as_str() {
+            "smoothness" => RegularizationKind::Smoothness,
+            "ridge" => RegularizationKind::Ridge,
+            other => {
+                return Err(self.invalid(format!("{key}.kind"), format!("unknown kind {other:?} (known: smoothness, ridge)")))
+            }
+        };
+        if loss != Loss::L2 {
+            return Err(self.invalid(key, "needs loss = \"l2\" (the penalty is a sum of squares added to chi-square)"));
+        }
+        let weight = match &raw.weight {
+            toml::Value::String(s) if s == "auto" => None,
+            toml::Value::Float(w) if w.is_finite() && *w >= 0.0 => Some(*w),
+            toml::Value::Integer(w) if *w >= 0 => Some(*w as f64),
+            other => {
+                return Err(self.invalid(
+                    format!("{key}.weight"),
+                    format!("must be a finite number >= 0 or \"auto\", got {other}"),
+                ))
+            }
+        };
+        if weight.is_none() {
+            if let Some(o) = experiments.iter().flat_map(|e| &e.observables).find(|o| o.sigma == Sigma::Estimate) {
+                return Err(self.invalid(
+                    format!("{key}.weight"),
+                    format!(
+                        "\"auto\" chooses the weight by the discrepancy principle, which needs known sigmas; the sigma \
+                         of output {:?} is \"estimate\": give it, or a numeric weight",
+                        o.output
+                    ),
+                ));
+            }
+        }
+        let estimated: Vec<&Parameter> = parameters.iter().filter(|q| q.estimate).collect();
+        let position = |g: usize, name: &str| -> Result<usize, ProblemError> {
+            estimated.iter().position(|q| q.name == name).ok_or_else(|| {
+                self.invalid(format!("{key}.groups[{g}]"), format!("{name:?} is not an estimated parameter"))
+            })
+        };
+        let mut groups: Vec<std::ops::Range<usize>> = Vec::new();
+        match (kind, raw.groups) {
+            (RegularizationKind::Ridge, Some(_)) => {
+                return Err(self.invalid(format!("{key}.groups"), "only kind = \"smoothness\" has groups"));
+            }
+            (RegularizationKind::Ridge, None) => {}
+            (RegularizationKind::Smoothness, None) => {
+                return Err(self.invalid(format!("{key}.groups"), "kind = \"smoothness\" needs groups = [[first, last], ...]"));
+            }
+            (RegularizationKind::Smoothness, Some(raw_groups)) => {
+                if raw_groups.is_empty() {
+                    return Err(self.invalid(format!("{key}.groups"), "must hold at least one group [first, last]"));
+                }
+                for (g, pair) in raw_groups.iter().enumerate() {
+                    let [first, last] = pair.as_slice() else {
+                        return Err(self.invalid(
+                            format!("{key}.groups[{g}]"),
+                            format!("must be [first, last] (two names), got {} names", pair.len()),
+                        ));
+                    };
+                    let (a, b) = (position(g, first)?, position(g, last)?);
+                    if b <= a {
+                        return Err(self.invalid(
+                            format!("{key}.groups[{g}]"),
+                            format!(
+                                "[{first:?}, {last:?}] holds {} parameter(s); a group needs at least 2, its first member \
+                                 before its last in the order of the estimated parameters",
+                                if b == a { 1 } else { 0 }
+                            ),
+                        ));
+                    }
+                    if let Some(h) = groups.iter().position(|r| r.start <= b && a < r.end) {
+                        return Err(self.invalid(format!("{key}.groups[{g}]"), format!("overlaps group {h}")));
+                    }
+                    groups.push(a..b + 1);
+                }
+            }
+        }
+        Ok(RegularizationSettings { kind, weight, groups })
     }
 
     fn expectations(

@@ -113,6 +113,17 @@ pub struct RawFit {
     pub seed: Option<i64>,
     pub max_iter: Option<i64>,
     pub warm_up: Option<bool>,
+    pub regularization: Option<RawRegularization>,
+}
+
+/// `regularization = { kind, weight, groups }`: `weight` a number or "auto", read as a value so
+/// that a bad one gets a message naming what is allowed; `groups` pairs [first, last] of names.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawRegularization {
+    pub kind: String,
+    pub weight: toml::Value,
+    pub groups: Option<Vec<Vec<String>>>,
 }
 
 #[derive(Debug, Deserialize)]
