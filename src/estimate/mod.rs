@@ -474,7 +474,7 @@ pub(crate) fn estimate_at_weight(
         lower: &lower,
         upper: &upper,
     };
-    let uncertainty = uncertainty::analyse(
+    let mut uncertainty = uncertainty::analyse(
         &info,
         &DVector::from_column_slice(&best.theta),
         &best.jacobian,
@@ -505,6 +505,11 @@ pub(crate) fn estimate_at_weight(
         effective_parameters: uncertainty.effective_parameters,
         choice: None,
     });
+    if let Some(r) = &regularization {
+        if let Some(w) = prior_inconsistency(r) {
+            uncertainty.warnings.push(w);
+        }
+    }
     Ok(Estimate {
         best,
         starts,
@@ -516,6 +521,34 @@ pub(crate) fn estimate_at_weight(
         counters,
         warm_up_counters,
         regularization,
+    })
+}
+
+/// The check of the Gaussian-prior reading of a penalty (the reading the posterior covariance
+/// rests on). If the field were a draw from the prior exp(-P/2), the penalty at the estimate
+/// would be about gamma = tr((J'J + w L'L)^-1 J'J), the effective number of parameters: that is
+/// the stationarity condition of the evidence in the weight (MacKay 1992, "Bayesian
+/// interpolation", Neural Computation 4, eq. 4.9: 2 alpha E_W = gamma). A penalty far above it
+/// (more than 4 standard deviations of a chi-square with gamma degrees of freedom) says the
+/// weight is too large for the field: the smoothing bias then exceeds the posterior standard
+/// errors, and the Wald bands under-cover. MacKay's re-estimate w gamma / P is reported as the
+/// weight the field would be consistent with.
+fn prior_inconsistency(r: &RegularizationOutcome) -> Option<String> {
+    let gamma = r.effective_parameters;
+    if !(gamma.is_finite() && r.penalty.is_finite() && r.weight > 0.0) {
+        return None;
+    }
+    let limit = gamma + 4.0 * (2.0 * gamma.max(1.0)).sqrt();
+    (r.penalty > limit).then(|| {
+        format!(
+            "the regularisation penalty at the estimate ({:.4e}) is far above the effective number of parameters \
+             ({gamma:.3}) that a Gaussian prior fitting the field would give (MacKay 1992): weight {:.4e} smooths more \
+             than that prior, the smoothing bias can exceed the posterior standard errors, and the 95% bands may miss \
+             the true field; the weight consistent with the prior reading would be about {:.3e}",
+            r.penalty,
+            r.weight,
+            r.weight * gamma / r.penalty
+        )
     })
 }
 
@@ -1879,4 +1912,129 @@ mod tests {
         let e = with(&|c| c.loss = Loss::Huber { delta: -1.0 });
         assert!(e.to_string().contains("huber delta"));
     }
+
+    /// A blurred field: y_j = sum_i K_ji theta_i + noise, K a Gaussian blur of width 3 cells
+    /// over `np` cells, `nr` samples, noise sigma; linear in theta (Scale::Lin), so the
+    /// regularised least-squares problem has a closed form.
+    fn blurred_field(np: usize, nr: usize, sigma: f64, seed: u64) -> (Analytic, DMatrix<f64>, DVector<f64>, Vec<f64>) {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        let truth: Vec<f64> = (0..np).map(|i| (i as f64 / 5.0).sin()).collect();
+        let k = DMatrix::from_fn(nr, np, |j, i| {
+            let x = j as f64 * (np as f64 - 1.0) / (nr as f64 - 1.0);
+            (-(x - i as f64).powi(2) / (2.0 * 9.0)).exp() / 7.5
+        });
+        let y = &k * DVector::from_column_slice(&truth) + DVector::from_fn(nr, |_, _| noise.sample(&mut rng));
+        let (kk, yy) = (k.clone(), y.clone());
+        let model = Analytic::new(
+            np,
+            nr,
+            Box::new(move |p: &[f64]| {
+                let r = (&kk * DVector::from_column_slice(p) - &yy) / sigma;
+                Ok((r.as_slice().to_vec(), &kk / sigma))
+            }),
+        );
+        (model, k / sigma, y / sigma, truth)
+    }
+
+    fn field_config(np: usize, nr: usize, initial: f64) -> EstimationConfig {
+        let parameters = (0..np).map(|i| param(&format!("t{i}"), initial, -10.0, 10.0, Scale::Lin)).collect();
+        let mut config = EstimationConfig::new(parameters, nr);
+        config.tolerances = Tolerances { gradient: 1e-14, step: 1e-14, objective: 1e-15 };
+        config
+    }
+
+    #[test]
+    fn regularised_lm_is_the_closed_form_tikhonov_solution() {
+        let (np, nr) = (12, 30);
+        let (model, j, y, _) = blurred_field(np, nr, 0.05, 4);
+        let theta0 = DVector::from_element(np, 0.3);
+        for (reg, offset) in [
+            (Regularization::smoothness(np, vec![0..6, 6..12], 0.8).unwrap(), DVector::zeros(np)),
+            (Regularization::ridge(theta0.as_slice(), 2.5).unwrap(), theta0.clone()),
+        ] {
+            let mut config = field_config(np, nr, 0.3);
+            config.regularization = Some(reg.clone());
+            let fit = estimate(&model, &config, &quiet).unwrap();
+            // (J'J + w L'L)^-1 (J'y + w L'L theta0): for smoothness b = 0, for ridge L = I and
+            // b = theta0, so that w L'b is the second term of the formula either way.
+            let (l, b) = reg.operator();
+            let precision = j.tr_mul(&j) + l.tr_mul(l) * reg.weight();
+            let rhs = j.tr_mul(&y) + l.tr_mul(b) * reg.weight();
+            let closed = precision.clone().try_inverse().unwrap() * &rhs;
+            assert_eq!(b, &(l * &offset));
+            for i in 0..np {
+                assert!((fit.best.theta[i] - closed[i]).abs() < 1e-8, "{:?} {i}: {} vs {}", reg.kind(), fit.best.theta[i], closed[i]);
+            }
+            let cov = precision.try_inverse().unwrap();
+            for a in 0..np {
+                for c in 0..np {
+                    let d = (fit.uncertainty.covariance[(a, c)] - cov[(a, c)]).abs();
+                    assert!(d < 1e-9 * cov[(a, a)].max(cov[(c, c)]), "cov {a} {c}");
+                }
+            }
+            // The data misfit and the penalty, separately, at the closed-form solution.
+            let chi2 = (&j * &closed - &y).norm_squared();
+            let penalty = reg.penalty(closed.as_slice());
+            let out = fit.regularization.as_ref().unwrap();
+            assert!((out.data_objective - chi2).abs() < 1e-8 * chi2);
+            assert!((out.penalty - penalty).abs() < 1e-8 * penalty.max(1e-12));
+            assert!((fit.goodness.objective - chi2).abs() < 1e-8 * chi2);
+            assert!((fit.best.objective - chi2 - penalty).abs() < 1e-8 * chi2);
+            // AIC is that of the data misfit (-2 ln L of the data, k = np).
+            assert!((fit.goodness.aic - fit.goodness.minus_two_log_likelihood - 2.0 * np as f64).abs() < 1e-9);
+            // edf = tr(cov J'J) lies strictly between 0 and np.
+            assert!(out.effective_parameters > 0.0 && out.effective_parameters < np as f64);
+        }
+    }
+
+    #[test]
+    fn discrepancy_rule_lands_chi_square_on_n_data() {
+        let (np, nr) = (30, 60);
+        let (model, _, _, truth) = blurred_field(np, nr, 0.01, 9);
+        let mut config = field_config(np, nr, 0.0);
+        config.regularization = Some(Regularization::smoothness(np, vec![0..np], 0.0).unwrap());
+        config.weight_rule = Some(WeightRule::Discrepancy);
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let out = fit.regularization.as_ref().unwrap();
+        let choice = out.choice.as_ref().unwrap();
+        assert!(choice.bracketed, "{:?}", choice.trials);
+        assert_eq!(choice.target, nr as f64);
+        assert!((choice.tolerance - discrepancy::TOLERANCE_SD * (2.0 * nr as f64).sqrt()).abs() < 1e-12);
+        // The reported fit is at the chosen weight, and its chi^2 on the target within the
+        // search's tolerance (or the bracket collapsed to 0.5% of w, whose chi^2 change is far
+        // smaller than that tolerance for this problem).
+        assert_eq!(out.weight, choice.weight);
+        assert!((out.data_objective - nr as f64).abs() <= choice.tolerance, "chi2 {} trials {:?}", out.data_objective, choice.trials);
+        // The trials' chi^2 grows with the weight (the rule's premise), checked on the sorted trials.
+        let mut t = choice.trials.clone();
+        t.sort_by(|a, b| a.weight.total_cmp(&b.weight));
+        assert!(t.windows(2).all(|w| w[1].chi2 >= w[0].chi2 - 1e-6), "{t:?}");
+        // The smoothed field is near the truth: within 3 posterior SEs at most cells.
+        let inside = (0..np)
+            .filter(|&i| (fit.best.theta[i] - truth[i]).abs() <= 3.0 * fit.uncertainty.parameters[i].std_error_theta)
+            .count();
+        assert!(inside >= np * 9 / 10, "{inside} of {np}");
+        eprintln!("discrepancy: weight {:.4e}, chi2 {:.3}, {} trials, inside {inside}/{np}", out.weight, out.data_objective, choice.trials.len());
+    }
+
+    #[test]
+    fn regularisation_needs_l2_and_known_sigma_for_auto() {
+        let (model, _, _, _) = blurred_field(4, 10, 0.1, 1);
+        let mut config = field_config(4, 10, 0.0);
+        config.regularization = Some(Regularization::ridge(&[0.0; 4], 1.0).unwrap());
+        config.loss = Loss::L1;
+        let e = estimate(&model, &config, &quiet).unwrap_err();
+        assert!(e.to_string().contains("l2"), "{e}");
+        config.loss = Loss::L2;
+        config.weight_rule = Some(WeightRule::Discrepancy);
+        config.noise = Some(NoiseGroups { group_of: vec![0; 10], names: vec!["y".into()], estimate: vec![true] });
+        let e = estimate(&model, &config, &quiet).unwrap_err();
+        assert!(e.to_string().contains("known noise sigmas"), "{e}");
+        config.regularization = Some(Regularization::ridge(&[0.0; 3], 1.0).unwrap());
+        config.weight_rule = None;
+        config.noise = None;
+        assert!(matches!(estimate(&model, &config, &quiet).unwrap_err(), EstimationError::Dimension { .. }));
+    }
+
 }

@@ -37,6 +37,35 @@ struct FitJson<'a> {
     warnings: &'a [String],
     counters: Counters<'a>,
     experiments: Vec<Experiment<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    regularization: Option<RegularizationJson<'a>>,
+}
+
+/// `[fit] regularization` at the estimate. `objective.value` (and AIC, BIC) are the data misfit's;
+/// `penalty` is reported beside it.
+#[derive(Serialize)]
+struct RegularizationJson<'a> {
+    kind: &'a str,
+    weight: Option<f64>,
+    auto: bool,
+    #[serde(skip_serializing_if = "str::is_empty")]
+    rule: &'a str,
+    groups: &'a [Vec<String>],
+    data_misfit: Option<f64>,
+    penalty: Option<f64>,
+    effective_parameters: Option<f64>,
+    covariance: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    search: Option<SearchJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct SearchJson<'a> {
+    target: Option<f64>,
+    tolerance: Option<f64>,
+    bracketed: bool,
+    trials: Vec<[Option<f64>; 2]>,
+    note: &'a Option<String>,
 }
 
 #[derive(Serialize)]
@@ -277,6 +306,24 @@ pub fn render(s: &FitSummary) -> Result<String, ReportError> {
             jacobian_evals: s.counters.jacobian_evals,
             warm_up: s.counters.warm_up.as_ref(),
         },
+        regularization: s.regularization.as_ref().map(|r| RegularizationJson {
+            kind: &r.kind,
+            weight: num(r.weight),
+            auto: r.auto,
+            rule: &r.rule,
+            groups: &r.groups,
+            data_misfit: num(r.data_misfit),
+            penalty: num(r.penalty),
+            effective_parameters: num(r.effective_parameters),
+            covariance: "posterior (J'J + w L'L)^-1",
+            search: r.auto.then(|| SearchJson {
+                target: num(r.target),
+                tolerance: num(r.tolerance),
+                bracketed: r.bracketed,
+                trials: r.trials.iter().map(|&(w, c)| [num(w), num(c)]).collect(),
+                note: &r.note,
+            }),
+        }),
         experiments: s
             .experiments
             .iter()

@@ -18,6 +18,7 @@ pub fn render(s: &FitSummary, plots: &Plots) -> Result<String, ReportError> {
     summary(&mut out, s)?;
     stiffness(&mut out, s)?;
     estimates(&mut out, s)?;
+    regularization(&mut out, s, plots)?;
     constraints(&mut out, s)?;
     multistart(&mut out, s, plots)?;
     fits(&mut out, s, plots)?;
@@ -370,6 +371,97 @@ fn distributions(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Result
     table(out, &["output", "residuals", "mean", "standard deviation"], &rows)
 }
 
+fn regularization(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Result {
+    let Some(r) = &s.regularization else { return Ok(()) };
+    writeln!(out, "## Regularisation
+")?;
+    let groups = r
+        .groups
+        .iter()
+        .map(|g| format!("{} .. {} ({} parameters)", code(&g[0]), code(g.last().map_or("", |m| m.as_str())), g.len()))
+        .collect::<Vec<_>>()
+        .join("; ");
+    let what = match r.kind.as_str() {
+        "smoothness" => "squared first differences of neighbouring parameters in each group",
+        _ => "squared distance to the initial values",
+    };
+    let mut rows = vec![
+        vec!["kind".into(), format!("{} ({what}, in the optimiser's scale: log10 for log parameters)", r.kind)],
+        vec!["weight".into(), sig(r.weight, 6)],
+        vec!["chosen".into(), if r.auto { format!("automatically, {}", r.rule) } else { "as given".into() }],
+    ];
+    if !groups.is_empty() {
+        rows.push(vec!["groups".into(), groups]);
+    }
+    rows.extend([
+        vec!["data misfit (chi-square of the data)".into(), sig(r.data_misfit, 8)],
+        vec!["penalty".into(), sig(r.penalty, 6)],
+        vec!["minimised objective (misfit + penalty)".into(), sig(r.data_misfit + r.penalty, 8)],
+        vec!["data misfit per data point".into(), sig(r.data_misfit / s.goodness.n_data as f64, 5)],
+        vec!["effective number of parameters tr((J'J + w L'L)^-1 J'J)".into(), sig(r.effective_parameters, 4)],
+    ]);
+    table(out, &["", ""], &rows)?;
+    writeln!(
+        out,
+        "The standard errors and 95% intervals above are from the posterior covariance (J'J + w L'L)^-1 (the \
+         penalty read as a Gaussian prior on the parameters): they hold the smoothing's own uncertainty, unlike \
+         the sandwich form, which would describe only the noise's spread around a biased estimate. AIC, AICc and BIC \
+         below are those of the data misfit, with k the number of estimated parameters.\n"
+    )?;
+    if r.auto {
+        writeln!(
+            out,
+            "Weight search: target chi-square {} (n_data), accepted within {} (a tenth of its standard deviation \
+             sqrt(2 n)), {} trial fits, each warm-started from the previous; the chosen weight then got the full multistart.\n",
+            sig(r.target, 6),
+            sig(r.tolerance, 3),
+            r.trials.len()
+        )?;
+        let rows: Vec<Vec<String>> =
+            r.trials.iter().enumerate().map(|(i, (w, c))| vec![(i + 1).to_string(), sig(*w, 5), sig(*c, 8)]).collect();
+        table(out, &["trial", "weight", "chi-square of the data"], &rows)?;
+        if let Some(note) = &r.note {
+            writeln!(out, "Note: {}\n", cell(note))?;
+        }
+        if !r.bracketed {
+            writeln!(out, "The target was not bracketed: the weight is the end of the range searched.\n")?;
+        }
+        if let Some(file) = plots.file(&Kind::Discrepancy) {
+            image(out, "discrepancy principle: chi-square against weight", file)?;
+        }
+    }
+    for (g, members) in r.groups.iter().enumerate() {
+        if let Some(file) = plots.file(&Kind::FieldProfile { group: g }) {
+            let with_truth = members.iter().filter(|m| s.truth.iter().any(|t| &t.0 == *m)).count();
+            writeln!(
+                out,
+                "Profile of {} .. {}: estimates with their 95% Wald band{}.\n",
+                code(&members[0]),
+                code(members.last().map_or("", |m| m.as_str())),
+                if with_truth > 0 {
+                    let inside = members
+                        .iter()
+                        .filter(|m| {
+                            let (Some(p), Some(t)) = (s.estimated.iter().find(|p| &p.name == *m), s.truth.iter().find(|t| &t.0 == *m)) else {
+                                return false;
+                            };
+                            t.1 >= p.ci95.0 && t.1 <= p.ci95.1
+                        })
+                        .count();
+                    format!(
+                        ", and the truth taken from the problem's `[expect]` values (the values the data were generated from): \
+                         {inside} of {with_truth} true values inside the band"
+                    )
+                } else {
+                    String::new()
+                }
+            )?;
+            image(out, &format!("profile of group {}", g + 1), file)?;
+        }
+    }
+    Ok(())
+}
+
 fn goodness(out: &mut String, s: &FitSummary) -> fmt::Result {
     writeln!(out, "## Goodness of fit\n")?;
     let g = &s.goodness;
@@ -378,7 +470,10 @@ fn goodness(out: &mut String, s: &FitSummary) -> fmt::Result {
         &["measure", "value"],
         &[
             vec!["loss".into(), g.loss.clone()],
-            vec!["objective".into(), sig(g.objective, 8)],
+            vec![
+                if s.regularization.is_some() { "objective (data misfit, without the penalty)" } else { "objective" }.into(),
+                sig(g.objective, 8),
+            ],
             vec!["-2 ln L".into(), sig(g.minus2_log_likelihood, 8)],
             vec!["data points n".into(), g.n_data.to_string()],
             vec!["estimated parameters k".into(), g.n_params.to_string()],

@@ -86,6 +86,38 @@ pub struct FitSummary {
     pub counters: Counters,
     /// "forward" | "adjoint" | "fd".
     pub gradient: String,
+    /// The regularisation penalty of the fit, when the problem has one.
+    pub regularization: Option<RegularizationRow>,
+    /// True values of estimated parameters, from the problem's `[expect]` values (the truth a
+    /// synthetic dataset was generated from): drawn in the field-profile plots.
+    pub truth: Vec<(String, f64)>,
+}
+
+/// `[fit] regularization` at the estimate: the penalty beside the data misfit, and how the weight
+/// was chosen.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct RegularizationRow {
+    /// "smoothness" | "ridge".
+    pub kind: String,
+    pub weight: f64,
+    /// Whether the weight was chosen by a rule (`weight = "auto"`).
+    pub auto: bool,
+    /// The rule, when auto.
+    pub rule: String,
+    /// Each smoothness group's members, in order (names of `estimated`).
+    pub groups: Vec<Vec<String>>,
+    pub penalty: f64,
+    /// The data misfit alone (chi^2 for l2).
+    pub data_misfit: f64,
+    /// tr((J'J + w L'L)^-1 J'J).
+    pub effective_parameters: f64,
+    /// The rule's target for the data misfit and the accepted distance from it (auto only).
+    pub target: f64,
+    pub tolerance: f64,
+    pub bracketed: bool,
+    /// (weight, data misfit) of every trial of the search, in the order run.
+    pub trials: Vec<(f64, f64)>,
+    pub note: Option<String>,
 }
 
 /// An estimated parameter (a model parameter, an initial state "x0.<state>" or a noise level
@@ -530,6 +562,8 @@ pub(crate) mod tests {
                 warm_up: Some(WarmUpCounters { rtol: 1e-5, atol: 1e-7, lm_iterations: 15, residual_evals: 40, jacobian_evals: 16, steps: 900 }),
             },
             gradient: "forward".into(),
+            regularization: None,
+            truth: vec![],
         }
     }
 

@@ -30,6 +30,10 @@ pub enum Kind {
     Residuals { experiment: usize, observable: usize },
     Histogram { output: String },
     Waterfall,
+    /// The data misfit against the regularisation weight over the search's trials.
+    Discrepancy,
+    /// One smoothness group's estimates against cell number, with 95% band and the truth.
+    FieldProfile { group: usize },
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -80,6 +84,15 @@ pub fn plan(s: &FitSummary) -> Plots {
         if !pooled_residuals(s, &output).is_empty() {
             let file = names.unique(&format!("histogram_{}", safe(&output)));
             items.push(Plot { file, kind: Kind::Histogram { output } });
+        }
+    }
+    if let Some(r) = &s.regularization {
+        if r.auto && r.trials.iter().any(|t| t.0 > 0.0 && t.1.is_finite()) {
+            items.push(Plot { file: names.unique("discrepancy"), kind: Kind::Discrepancy });
+        }
+        for (g, members) in r.groups.iter().enumerate() {
+            let stem = format!("profile_{}_{}", safe(&members[0]), safe(members.last().map_or("", |m| m.as_str())));
+            items.push(Plot { file: names.unique(&stem), kind: Kind::FieldProfile { group: g } });
         }
     }
     Plots { items }
@@ -145,6 +158,8 @@ pub fn render(s: &FitSummary, plot: &Plot) -> Result<String, ReportError> {
         Kind::Residuals { experiment, observable } => residuals(s, *experiment, *observable),
         Kind::Histogram { output } => histogram(s, output),
         Kind::Waterfall => waterfall(s),
+        Kind::Discrepancy => discrepancy(s),
+        Kind::FieldProfile { group } => field_profile(s, *group),
     };
     drawn.map_err(|message| ReportError::Plot { file: plot.file.clone(), message })
 }
@@ -598,6 +613,105 @@ mod tests {
         assert_eq!(check_xml(&svg).as_deref(), Ok("svg"));
         assert!(svg.contains("a&lt;b &amp; c"));
     }
+}
+
+/// The weight search of `weight = "auto"`: each trial's data misfit against log10 of its weight,
+/// the rule's target with its tolerance band, and the chosen weight.
+fn discrepancy(s: &FitSummary) -> Result<String, String> {
+    let r = s.regularization.as_ref().ok_or("no regularisation")?;
+    let mut points: Vec<(f64, f64)> =
+        r.trials.iter().filter(|t| t.0 > 0.0 && t.1.is_finite()).map(|&(w, c)| (w.log10(), c)).collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let chosen = r.weight.log10();
+    let (x0, x1) = span(points.iter().map(|p| p.0).chain([chosen]));
+    let (y0, y1) = span(points.iter().map(|p| p.1).chain([r.target, r.data_misfit]));
+    let corner = quiet_corner(&points, (x0, x1), (y0, y1));
+    canvas(|root| {
+        let mut chart = axes(
+            root,
+            "Regularisation weight: discrepancy principle",
+            (x0..x1, y0..y1),
+            ("log10 weight", "chi-square of the data"),
+            (3, 5),
+        )?;
+        if r.target.is_finite() {
+            chart
+                .draw_series(LineSeries::new(vec![(x0, r.target), (x1, r.target)], GREY_.stroke_width(2)))
+                .map_err(message)?
+                .label(format!("target n_data = {}", sig(r.target, 6)))
+                .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREY_.stroke_width(2)));
+            if r.tolerance.is_finite() {
+                for edge in [r.target - r.tolerance, r.target + r.tolerance] {
+                    chart.draw_series(LineSeries::new(vec![(x0, edge), (x1, edge)], GREY_.mix(0.5).stroke_width(1))).map_err(message)?;
+                }
+            }
+        }
+        chart
+            .draw_series(LineSeries::new(points.iter().copied(), BLUE_.stroke_width(1)))
+            .map_err(message)?;
+        chart
+            .draw_series(points.iter().map(|&p| Circle::new(p, 4, BLUE_.filled())))
+            .map_err(message)?
+            .label("trial fits")
+            .legend(|(x, y)| Circle::new((x, y), 4, BLUE_.filled()));
+        chart
+            .draw_series(LineSeries::new(vec![(chosen, y0), (chosen, y1)], RED_.stroke_width(2)))
+            .map_err(message)?
+            .label(format!("chosen weight {}", scientific(r.weight, 3)))
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(2)));
+        legend(&mut chart, corner)
+    })
+}
+
+/// One smoothness group as a profile: estimate against cell number with its 95% Wald band, and
+/// the true value of each member when the summary has it.
+fn field_profile(s: &FitSummary, group: usize) -> Result<String, String> {
+    let r = s.regularization.as_ref().ok_or("no regularisation")?;
+    let members = r.groups.get(group).ok_or("no such group")?;
+    let rows: Vec<&super::ParameterRow> =
+        members.iter().filter_map(|m| s.estimated.iter().find(|p| &p.name == m)).collect();
+    let cell = |i: usize| (i + 1) as f64;
+    let estimate: Vec<(f64, f64)> = rows.iter().enumerate().map(|(i, p)| (cell(i), p.estimate)).collect();
+    let lower: Vec<(f64, f64)> = rows.iter().enumerate().map(|(i, p)| (cell(i), p.ci95.0)).filter(|p| p.1.is_finite()).collect();
+    let upper: Vec<(f64, f64)> = rows.iter().enumerate().map(|(i, p)| (cell(i), p.ci95.1)).filter(|p| p.1.is_finite()).collect();
+    let truth: Vec<(f64, f64)> = rows
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| s.truth.iter().find(|t| t.0 == p.name).map(|t| (cell(i), t.1)))
+        .collect();
+    let all: Vec<(f64, f64)> = [estimate.as_slice(), &lower, &upper, &truth].concat();
+    let (x0, x1) = span(all.iter().map(|p| p.0));
+    let (y0, y1) = span(all.iter().map(|p| p.1));
+    let corner = quiet_corner(&all, (x0, x1), (y0, y1));
+    let first = members.first().map_or("", |m| m.as_str());
+    let last = members.last().map_or("", |m| m.as_str());
+    let unit = rows.first().map_or("", |p| p.unit.as_str());
+    let title = format!("Profile {first} .. {last}");
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, y0..y1), ("cell", &with_unit("estimate", unit)), (3, 4))?;
+        if lower.len() == rows.len() && upper.len() == rows.len() && !rows.is_empty() {
+            let band: Vec<(f64, f64)> = lower.iter().copied().chain(upper.iter().rev().copied()).collect();
+            chart
+                .draw_series(std::iter::once(Polygon::new(band, BLUE_.mix(0.2).filled())))
+                .map_err(message)?
+                .label("95% Wald band (posterior)")
+                .legend(|(x, y)| Rectangle::new([(x - 10, y - 5), (x + 10, y + 5)], BLUE_.mix(0.2).filled()));
+        }
+        chart
+            .draw_series(LineSeries::new(estimate.iter().copied(), BLUE_.stroke_width(2)))
+            .map_err(message)?
+            .label("estimate")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLUE_.stroke_width(2)));
+        chart.draw_series(estimate.iter().map(|&p| Circle::new(p, 3, BLUE_.filled()))).map_err(message)?;
+        if !truth.is_empty() {
+            chart
+                .draw_series(truth.iter().map(|&p| Cross::new(p, 5, RED_.stroke_width(2))))
+                .map_err(message)?
+                .label("truth ([expect] values)")
+                .legend(|(x, y)| Cross::new((x, y), 5, RED_.stroke_width(2)));
+        }
+        legend(&mut chart, corner)
+    })
 }
 
 /// What the profile plot of one parameter shows (natural units on x).

@@ -6,7 +6,7 @@ use crate::problem::{self, Problem, Sigma, Target};
 
 use super::{
     ConstraintRow, Counters, WarmUpCounters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
-    ObservableFit, ParameterRow, Scale, StiffnessRow,
+    ObservableFit, ParameterRow, RegularizationRow, Scale, StiffnessRow,
 };
 
 /// The summary of `run`, a fit of `problem`; `command` reproduces it.
@@ -222,6 +222,25 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
             }),
         },
         gradient: run.gradient.name().to_string(),
+        regularization: est.regularization.as_ref().map(|r| {
+            let choice = r.choice.as_ref();
+            RegularizationRow {
+                kind: r.kind.name().to_string(),
+                weight: r.weight,
+                auto: choice.is_some(),
+                rule: choice.map(|c| c.rule.name().to_string()).unwrap_or_default(),
+                groups: r.groups.iter().map(|g| estimated[g.clone()].iter().map(|p| p.name.clone()).collect()).collect(),
+                penalty: r.penalty,
+                data_misfit: r.data_objective,
+                effective_parameters: r.effective_parameters,
+                target: choice.map_or(f64::NAN, |c| c.target),
+                tolerance: choice.map_or(f64::NAN, |c| c.tolerance),
+                bracketed: choice.is_some_and(|c| c.bracketed),
+                trials: choice.map(|c| c.trials.iter().map(|t| (t.weight, t.chi2)).collect()).unwrap_or_default(),
+                note: choice.and_then(|c| c.note.clone()),
+            }
+        }),
+        truth: problem.expect.iter().map(|e| (e.name.clone(), e.value)).collect(),
     }
 }
 
