@@ -12,8 +12,9 @@ fn every_shipped_problem_recovers_its_expected_parameters() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "ident check failed:\n{stdout}\n{stderr}");
-    // Two estimated parameters in each of the six shipped problems, each with an [expect] entry.
+    // Two estimated parameters in each of six shipped problems and the 40 conductivities of
+    // ex3-field, each with an [expect] entry.
     let last = stdout.lines().last().unwrap_or_default();
-    assert_eq!(last, "12 passed, 0 failed", "{stdout}");
-    assert_eq!(stdout.lines().filter(|l| l.ends_with(" ok")).count(), 12, "{stdout}");
+    assert_eq!(last, "52 passed, 0 failed", "{stdout}");
+    assert_eq!(stdout.lines().filter(|l| l.ends_with(" ok")).count(), 52, "{stdout}");
 }

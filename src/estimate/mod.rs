@@ -506,7 +506,8 @@ pub(crate) fn estimate_at_weight(
         choice: None,
     });
     if let Some(r) = &regularization {
-        if let Some(w) = prior_inconsistency(r) {
+        let rank = config.regularization.as_ref().map_or(0, |g| g.rank());
+        if let Some(w) = prior_inconsistency(r, config.parameters.len(), rank) {
             uncertainty.warnings.push(w);
         }
     }
@@ -525,29 +526,26 @@ pub(crate) fn estimate_at_weight(
 }
 
 /// The check of the Gaussian-prior reading of a penalty (the reading the posterior covariance
-/// rests on). If the field were a draw from the prior exp(-P/2), the penalty at the estimate
-/// would be about gamma = tr((J'J + w L'L)^-1 J'J), the effective number of parameters: that is
-/// the stationarity condition of the evidence in the weight (MacKay 1992, "Bayesian
-/// interpolation", Neural Computation 4, eq. 4.9: 2 alpha E_W = gamma). A penalty far above it
-/// (more than 4 standard deviations of a chi-square with gamma degrees of freedom) says the
-/// weight is too large for the field: the smoothing bias then exceeds the posterior standard
-/// errors, and the Wald bands under-cover. MacKay's re-estimate w gamma / P is reported as the
-/// weight the field would be consistent with.
-fn prior_inconsistency(r: &RegularizationOutcome) -> Option<String> {
-    let gamma = r.effective_parameters;
-    if !(gamma.is_finite() && r.penalty.is_finite() && r.weight > 0.0) {
+/// rests on), by the evidence (marginal likelihood) of the weight. With prior exp(-P/2) of rank
+/// r over k parameters, the evidence is stationary in w where P(theta_hat) = gamma - (k - r),
+/// gamma = tr((J'J + w L'L)^-1 J'J) (MacKay 1992, "Bayesian interpolation", Neural Computation
+/// 4, eq. 4.9, 2 alpha E_W = gamma, with the prior's null space taken out), whence MacKay's
+/// re-estimate w' = w (gamma - (k - r)) / P. A re-estimate more than ten times below w says that
+/// the data's own evidence prefers an order of magnitude less smoothing: the smoothing bias can
+/// then exceed the posterior standard errors, and the Wald bands under-cover.
+fn prior_inconsistency(r: &RegularizationOutcome, n_params: usize, rank: usize) -> Option<String> {
+    let determined = r.effective_parameters - (n_params - rank) as f64;
+    if !(determined > 0.0 && r.penalty.is_finite() && r.penalty > 0.0 && r.weight > 0.0) {
         return None;
     }
-    let limit = gamma + 4.0 * (2.0 * gamma.max(1.0)).sqrt();
-    (r.penalty > limit).then(|| {
+    let evidence_weight = r.weight * determined / r.penalty;
+    (evidence_weight < 0.1 * r.weight).then(|| {
         format!(
-            "the regularisation penalty at the estimate ({:.4e}) is far above the effective number of parameters \
-             ({gamma:.3}) that a Gaussian prior fitting the field would give (MacKay 1992): weight {:.4e} smooths more \
-             than that prior, the smoothing bias can exceed the posterior standard errors, and the 95% bands may miss \
-             the true field; the weight consistent with the prior reading would be about {:.3e}",
-            r.penalty,
-            r.weight,
-            r.weight * gamma / r.penalty
+            "weight {:.4e} smooths more than the data's evidence supports: its penalty at the estimate ({:.4e}) is far \
+             above the {determined:.3} effective parameters the prior constrains (MacKay 1992), whose re-estimate of the \
+             weight is {evidence_weight:.3e}; the smoothing bias can exceed the posterior standard errors, and the 95% \
+             bands may miss the true field",
+            r.weight, r.penalty,
         )
     })
 }

@@ -150,6 +150,12 @@ impl Regularization {
         self.operator.nrows()
     }
 
+    /// Rank of L: its nonzero rows (first differences of disjoint groups and the rows of the
+    /// identity are independent; holding a parameter can only zero a ridge row).
+    pub fn rank(&self) -> usize {
+        self.operator.row_iter().filter(|r| r.iter().any(|v| *v != 0.0)).count()
+    }
+
     /// L (m x n) and b.
     pub fn operator(&self) -> (&DMatrix<f64>, &DVector<f64>) {
         (&self.operator, &self.offset)
@@ -275,6 +281,8 @@ mod tests {
     fn ridge_is_the_squared_distance_to_the_start() {
         let r = Regularization::ridge(&[1.0, 2.0], 3.0).unwrap();
         assert!((r.penalty(&[2.0, 0.0]) - 3.0 * (1.0 + 4.0)).abs() < 1e-15);
+        assert_eq!((r.rank(), r.hold(0, 1.0).rank()), (2, 1));
+        assert_eq!(Regularization::smoothness(5, vec![0..2, 2..5], 1.0).unwrap().rank(), 3);
         assert_eq!(r.penalty(&[1.0, 2.0]), 0.0);
         assert_eq!(r.precision(), DMatrix::identity(2, 2) * 3.0);
     }
