@@ -2,7 +2,9 @@
 //!
 //! - Every shipped problem: its [expect] values (the truth of datasets/README.md) lie inside the
 //!   reported 95% Wald interval and within the [expect] tolerance (four standard errors, see the
-//!   problem files).
+//!   problem files). A regularised problem (ex3-field) is held to its tolerance only: its
+//!   intervals are posterior ones, which cover the truth only as far as the penalty, read as a
+//!   prior, fits it; tests/regularization.rs counts its coverage.
 //! - Three problems no shipped data set was made for, with their own true values and noise seeds,
 //!   simulated here: each estimate within 3 reported standard errors of its truth (a Gaussian
 //!   estimate lands there with probability 99.7%; a biased or wrongly scaled one does not), and
@@ -49,6 +51,9 @@ fn shipped_problems_recover_their_expect_values() {
                 q.ci95[1]
             );
             assert!(error <= allowed, "{} {}: estimate {} is {error:e} from {}", problem.name, e.name, q.estimate, e.value);
+            if problem.fit.regularization.is_some() {
+                continue;
+            }
             assert!(
                 q.ci95[0] <= e.value && e.value <= q.ci95[1],
                 "{} {}: truth {} outside the 95% interval {:?}",

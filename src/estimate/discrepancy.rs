@@ -31,6 +31,15 @@
 //! With an estimated sigma the expectation of chi^2 is not known, and the rule is refused
 //! (generalised cross-validation would serve there; it is not implemented).
 //!
+//! What the rule does not promise: calibrated bands. It lets the smoothing raise chi^2 from its
+//! unregularised minimum (about n - k) up to n, i.e. spend about k, and with the noise of the
+//! realisation up to sqrt(2n), on bias; with many samples per parameter that can be far more
+//! smoothing than the field's own roughness calls for, and the posterior bands, which assume the
+//! penalty is a prior that fits the field, then miss the truth where the bias exceeds them. The
+//! estimator warns when the evidence of the weight says so (`prior_inconsistency` in the parent
+//! module). On the shipped field problem the chosen weight is about a hundred times the one its
+//! true profiles call for.
+//!
 //! References: V. A. Morozov (1966), On the solution of functional equations by the method of
 //! regularization, Soviet Math. Dokl. 7, 414-417; P. C. Hansen (2010), Discrete inverse problems,
 //! SIAM; M. Dowell and P. Jarratt (1971), A modified regula falsi method, BIT 11 (Illinois).

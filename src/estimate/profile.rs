@@ -459,4 +459,35 @@ mod tests {
         let (first, last) = (pr.points[0].value, pr.points[pr.points.len() - 1].value);
         assert!((first - 0.5).abs() < 1e-12 && (last - 2.0).abs() < 1e-12, "{first} .. {last}");
     }
+
+    /// With a quadratic penalty, -2 ln L + penalty of the line is still exactly quadratic: the
+    /// profile of each parameter (the penalty's held terms moved into its offset) gives the
+    /// posterior Wald interval, estimate +- sqrt(3.841) SE with SE from (J'J + w L'L)^-1.
+    #[test]
+    fn regularised_linear_profile_interval_is_the_posterior_wald_interval() {
+        let (model, t) = line();
+        for reg in [
+            crate::estimate::Regularization::ridge(&[1.0, -1.0], 3000.0).unwrap(),
+            crate::estimate::Regularization::smoothness(2, vec![0..2], 2000.0).unwrap(),
+        ] {
+            let mut config = EstimationConfig::new(
+                vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
+                t.len(),
+            );
+            config.regularization = Some(reg.clone());
+            let fit = estimate(&model, &config, &|_| {}).unwrap();
+            let plain = estimate(&model, &EstimationConfig { regularization: None, ..config.clone() }, &|_| {}).unwrap();
+            let profiles = profile(&model, &config, &fit, &|_| {}).unwrap();
+            for (k, pr) in profiles.iter().enumerate() {
+                let u = &fit.uncertainty.parameters[k];
+                // The penalty must matter, or the test would not tell the two covariances apart.
+                assert!(u.std_error < 0.9 * plain.uncertainty.parameters[k].std_error, "{:?}", reg.kind());
+                let half = THRESHOLD_95.sqrt() * u.std_error;
+                let (lo, hi) = (pr.ci95[0].unwrap(), pr.ci95[1].unwrap());
+                assert!((lo - (u.estimate - half)).abs() <= 1e-6 * u.std_error, "{:?} {}: {lo}", reg.kind(), pr.name);
+                assert!((hi - (u.estimate + half)).abs() <= 1e-6 * u.std_error, "{:?} {}: {hi}", reg.kind(), pr.name);
+            }
+        }
+    }
+
 }
