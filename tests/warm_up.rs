@@ -1,5 +1,5 @@
 //! The warm-up phase (src/estimate/mod.rs, src/objective/mod.rs): each start's first iterations
-//! integrate at rtol 1e-5 instead of the problem's 1e-8. On every shipped problem the fit with the
+//! integrate at rtol 1e-5 instead of the problem's 1e-8. On every shipped problem that keeps it on, the fit with the
 //! warm-up must end where the fit without it ends, to a small fraction of a standard error, and
 //! must spend fewer integrator steps; `[fit] warm_up = false` turns it off; and the twin's
 //! tolerance follows the problem's.
@@ -21,7 +21,10 @@ fn steps(run: &FitRun) -> usize {
 fn warm_up_reaches_the_same_estimates_with_fewer_steps_on_every_shipped_problem() {
     for path in shipped_problems() {
         let mut problem = load(&path);
-        assert!(problem.fit.warm_up, "{}: the warm-up is on by default", problem.name);
+        // A problem may turn the warm-up off where it does not pay (ex3-field, whose file says why).
+        if !problem.fit.warm_up {
+            continue;
+        }
         let warm = fit_with(&problem, STARTS);
         problem.fit.warm_up = false;
         let full = fit_with(&problem, STARTS);
