@@ -464,6 +464,7 @@ mod tests {
     /// profile of each parameter (the penalty's held terms moved into its offset) gives the
     /// posterior Wald interval, estimate +- sqrt(3.841) SE with SE from (J'J + w L'L)^-1.
     #[test]
+    #[allow(clippy::single_range_in_vec_init)]
     fn regularised_linear_profile_interval_is_the_posterior_wald_interval() {
         let (model, t) = line();
         for reg in [

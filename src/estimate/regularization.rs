@@ -217,6 +217,8 @@ fn check_weight(weight: f64) -> Result<(), RegularizationError> {
 }
 
 #[cfg(test)]
+// One-group vectors of ranges are the API's shape here, not a mistaken `(0..n).collect()`.
+#[allow(clippy::single_range_in_vec_init)]
 mod tests {
     use super::*;
 
