@@ -165,7 +165,7 @@ pub enum GradcheckError {
 pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, GradcheckError> {
     problem.require_data().map_err(FitError::from)?;
     let (model, _, _) = fit::residuals(problem, Differentiation::Forward)?;
-    let config = fit::configuration(problem, &model, 1, 1);
+    let config = fit::configuration(problem, &model, 1, 1).map_err(FitError::from)?;
     let scales: Vec<_> = config.parameters.iter().map(|q| q.scale).collect();
     let p0: Vec<f64> = config.parameters.iter().map(|q| q.initial).collect();
     let theta0 = crate::estimate::scale::to_optimiser(&scales, &p0);

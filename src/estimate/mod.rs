@@ -8,7 +8,11 @@
 //! - `bounded_step`: the step QP (clarabel) keeping iterates inside bounds and constraints;
 //! - `levenberg_marquardt`: LM as an argmin `Solver`;
 //! - `multistart`: the start design and the parallel runs;
-//! - `uncertainty`: Fisher information, covariance, Wald intervals, identifiability.
+//! - `uncertainty`: Fisher information, covariance, Wald intervals, identifiability;
+//! - `regularization`: an optional Tikhonov penalty w |L theta - b|^2 (smoothness of parameter
+//!   fields, or ridge), appended to the residuals as sqrt(w) (L theta - b) so that LM minimises
+//!   chi^2 + penalty; its curvature w L^T L enters the covariance as a Gaussian prior would;
+//! - `discrepancy`: the choice of the penalty's weight by Morozov's discrepancy principle.
 //!
 //! Noise scales marked "estimate" are maximum-likelihood parameters, one per residual group: the
 //! caller passes raw residuals e (sigma 1) for such groups; LM on theta with the scales fixed
@@ -29,9 +33,11 @@
 
 pub mod bounded_step;
 pub mod lbfgs;
+pub mod discrepancy;
 pub mod levenberg_marquardt;
 pub mod multistart;
 pub mod profile;
+pub mod regularization;
 pub mod robust;
 pub mod scale;
 pub mod uncertainty;
@@ -41,7 +47,9 @@ use nalgebra::{DMatrix, DVector};
 
 use bounded_step::FeasibleSet;
 use levenberg_marquardt::{LevenbergMarquardt, LmState, Termination};
+pub use discrepancy::{WeightChoice, WeightRule};
 pub use multistart::Design;
+pub use regularization::Regularization;
 pub use robust::{Loss, HUBER_DELTA};
 pub use scale::Scale;
 pub use uncertainty::{ParameterUncertainty, Uncertainty};
@@ -179,6 +187,11 @@ pub struct EstimationConfig {
     /// Whether starts begin on the model's warm-up twin, when it has one.
     pub warm_up: bool,
     pub method: Method,
+    /// A penalty added to the data objective (l2 loss only); its weight is used as given, or is
+    /// the first trial of `weight_rule`.
+    pub regularization: Option<Regularization>,
+    /// When set, the penalty's weight is chosen by this rule (see `discrepancy`).
+    pub weight_rule: Option<WeightRule>,
 }
 
 impl EstimationConfig {
@@ -197,6 +210,8 @@ impl EstimationConfig {
             tolerances: Tolerances::default(),
             warm_up: true,
             method: Method::Lm,
+            regularization: None,
+            weight_rule: None,
         }
     }
 }
@@ -245,11 +260,14 @@ pub struct LocalFit {
     pub objective: f64,
     /// sum phi(r_i) of the loss at the end.
     pub loss_value: f64,
-    /// Weighted residuals (with the estimated noise scales).
+    /// The regularisation penalty at the end (0 without one); included in `objective`, not in
+    /// `loss_value`.
+    pub penalty: f64,
+    /// Weighted data residuals (with the estimated noise scales; no penalty rows).
     pub residuals: Vec<f64>,
-    /// Gradient of the loss in the optimiser's scale.
+    /// Gradient of the minimised objective (loss plus penalty) in the optimiser's scale.
     pub gradient: Vec<f64>,
-    /// Jacobian of the weighted residuals in the optimiser's scale.
+    /// Jacobian of the weighted data residuals in the optimiser's scale (no penalty rows).
     pub jacobian: DMatrix<f64>,
     /// Estimated noise scale of each group (1.0 for groups with fixed sigma).
     pub noise_scales: Vec<f64>,
@@ -299,9 +317,28 @@ pub struct ConstraintValue {
     pub active: bool,
 }
 
+/// The penalty of a regularised fit at its estimate, beside the data misfit.
+#[derive(Debug, Clone)]
+pub struct RegularizationOutcome {
+    pub kind: regularization::Kind,
+    pub weight: f64,
+    /// Parameter index ranges of the smoothness groups.
+    pub groups: Vec<std::ops::Range<usize>>,
+    pub penalty: f64,
+    /// The data objective alone (chi^2 for l2 with fixed sigma).
+    pub data_objective: f64,
+    /// tr((J^T J + w L^T L)^-1 J^T J): how many parameters the data determine (Hansen 2010,
+    /// sec. 5.4); the number of estimated parameters without a penalty.
+    pub effective_parameters: f64,
+    /// How the weight was chosen, when it was.
+    pub choice: Option<WeightChoice>,
+}
+
 #[derive(Debug, Clone)]
 pub struct Goodness {
     pub loss: &'static str,
+    /// The data objective: without the regularisation penalty (which `LocalFit::objective`
+    /// includes), so that AIC and BIC are those of the data misfit.
     pub objective: f64,
     pub minus_two_log_likelihood: f64,
     pub n: usize,
@@ -341,6 +378,7 @@ pub struct Estimate {
     pub counters: Counters,
     /// The part of `counters` spent on the warm-up twin.
     pub warm_up_counters: Counters,
+    pub regularization: Option<RegularizationOutcome>,
 }
 
 /// Starts within this relative distance (max(1, |best|)) of the best objective count as reaching
@@ -362,6 +400,18 @@ pub fn estimate(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Estimate, EstimationError> {
     validate(model, config)?;
+    match config.weight_rule {
+        Some(rule) => discrepancy::choose(model, config, rule, progress),
+        None => estimate_at_weight(model, config, progress),
+    }
+}
+
+/// The multistart fit with the penalty's weight as configured (`weight_rule` ignored).
+pub(crate) fn estimate_at_weight(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Estimate, EstimationError> {
     let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
     let lower = scale::to_optimiser(
         &scales,
@@ -463,12 +513,13 @@ pub fn estimate(
         lower: &lower,
         upper: &upper,
     };
-    let uncertainty = uncertainty::analyse(
+    let mut uncertainty = uncertainty::analyse(
         &info,
         &DVector::from_column_slice(&best.theta),
         &best.jacobian,
         &DVector::from_column_slice(&best.residuals),
         config.loss,
+        config.regularization.as_ref().map(|r| r.precision()).as_ref(),
     );
     let noise = noise_estimates(config, &best);
     let lhs = feasible.constraint_lhs(&DVector::from_column_slice(&best.theta));
@@ -484,6 +535,21 @@ pub fn estimate(
         })
         .collect();
     let goodness = goodness(config, &best, noise.len());
+    let regularization = config.regularization.as_ref().map(|r| RegularizationOutcome {
+        kind: r.kind(),
+        weight: r.weight(),
+        groups: r.groups().to_vec(),
+        penalty: best.penalty,
+        data_objective: goodness.objective,
+        effective_parameters: uncertainty.effective_parameters,
+        choice: None,
+    });
+    if let Some(r) = &regularization {
+        let rank = config.regularization.as_ref().map_or(0, |g| g.rank());
+        if let Some(w) = prior_inconsistency(r, config.parameters.len(), rank) {
+            uncertainty.warnings.push(w);
+        }
+    }
     Ok(Estimate {
         best,
         starts,
@@ -494,6 +560,32 @@ pub fn estimate(
         goodness,
         counters,
         warm_up_counters,
+        regularization,
+    })
+}
+
+/// The check of the Gaussian-prior reading of a penalty (the reading the posterior covariance
+/// rests on), by the evidence (marginal likelihood) of the weight. With prior exp(-P/2) of rank
+/// r over k parameters, the evidence is stationary in w where P(theta_hat) = gamma - (k - r),
+/// gamma = tr((J'J + w L'L)^-1 J'J) (MacKay 1992, "Bayesian interpolation", Neural Computation
+/// 4, eq. 4.9, 2 alpha E_W = gamma, with the prior's null space taken out), whence MacKay's
+/// re-estimate w' = w (gamma - (k - r)) / P. A re-estimate more than ten times below w says that
+/// the data's own evidence prefers an order of magnitude less smoothing: the smoothing bias can
+/// then exceed the posterior standard errors, and the Wald bands under-cover.
+fn prior_inconsistency(r: &RegularizationOutcome, n_params: usize, rank: usize) -> Option<String> {
+    let determined = r.effective_parameters - (n_params - rank) as f64;
+    if !(determined > 0.0 && r.penalty.is_finite() && r.penalty > 0.0 && r.weight > 0.0) {
+        return None;
+    }
+    let evidence_weight = r.weight * determined / r.penalty;
+    (evidence_weight < 0.1 * r.weight).then(|| {
+        format!(
+            "weight {:.4e} smooths more than the data's evidence supports: its penalty at the estimate ({:.4e}) is far \
+             above the {determined:.3} effective parameters the prior constrains (MacKay 1992), whose re-estimate of the \
+             weight is {evidence_weight:.3e}; the smoothing bias can exceed the posterior standard errors, and the 95% \
+             bands may miss the true field",
+            r.weight, r.penalty,
+        )
     })
 }
 
@@ -603,6 +695,27 @@ fn validate(model: &dyn ResidualModel, config: &EstimationConfig) -> Result<(), 
             )));
         }
     }
+    if let Some(r) = &config.regularization {
+        dimension("parameters of the regularisation", np, r.n_params())?;
+        if config.loss != Loss::L2 {
+            return Err(EstimationError::Invalid(format!(
+                "regularisation needs the l2 loss (the penalty rows are squares), not {}",
+                config.loss.name()
+            )));
+        }
+    }
+    if config.weight_rule.is_some() {
+        if config.regularization.is_none() {
+            return Err(EstimationError::Invalid("a weight rule needs a regularisation".into()));
+        }
+        if noise_estimated(config) {
+            return Err(EstimationError::Invalid(
+                "an automatic regularisation weight (discrepancy principle) needs known noise sigmas, \
+                 and a sigma is estimated: give every sigma or a numeric weight"
+                    .into(),
+            ));
+        }
+    }
     if config.starts == 0 || config.max_iter == 0 {
         return Err(EstimationError::Invalid(
             "starts and max_iter must be at least 1".into(),
@@ -631,6 +744,8 @@ struct WeightedResiduals<'a> {
     model: &'a dyn ResidualModel,
     scales: &'a [Scale],
     divisor: Vec<f64>,
+    /// Its rows sqrt(w) (L theta - b) follow the data residuals.
+    regularization: Option<&'a Regularization>,
     /// The Jacobian (natural units) computed with the latest residuals, and where.
     jacobian_cache: std::sync::Mutex<Option<(DVector<f64>, DMatrix<f64>)>>,
 }
@@ -672,8 +787,14 @@ impl Operator for WeightedResiduals<'_> {
         if let Some(j) = &e.jacobian {
             *self.jacobian_cache.lock().unwrap_or_else(|p| p.into_inner()) = Some((theta.clone(), j.clone()));
         }
-        Ok(e.residuals
-            .component_div(&DVector::from_column_slice(&self.divisor)))
+        let data = e.residuals.component_div(&DVector::from_column_slice(&self.divisor));
+        Ok(match self.regularization {
+            None => data,
+            Some(reg) => {
+                let rows = reg.rows(theta.as_slice());
+                DVector::from_iterator(data.len() + rows.len(), data.iter().chain(rows.iter()).copied())
+            }
+        })
     }
 }
 
@@ -701,9 +822,16 @@ impl Jacobian for WeightedResiduals<'_> {
             return Err(argmin::core::Error::msg("the Jacobian is not finite"));
         }
         let dp = scale::derivatives(self.scales, theta.as_slice());
-        Ok(DMatrix::from_fn(n, m, |i, k| {
-            j[(i, k)] * dp[k] / self.divisor[i]
-        }))
+        let data = DMatrix::from_fn(n, m, |i, k| j[(i, k)] * dp[k] / self.divisor[i]);
+        Ok(match self.regularization {
+            None => data,
+            Some(reg) => {
+                let rows = reg.row_jacobian();
+                let mut both = data.resize_vertically(n + rows.nrows(), 0.0);
+                both.rows_mut(n, rows.nrows()).copy_from(&rows);
+                both
+            }
+        })
     }
 }
 
@@ -756,6 +884,7 @@ struct GradientObjective<'a> {
     scales: &'a [Scale],
     divisor: Vec<f64>,
     loss: Loss,
+    regularization: Option<&'a Regularization>,
 }
 
 impl GradientObjective<'_> {
@@ -784,9 +913,14 @@ impl Operator for GradientObjective<'_> {
         if r.len() != self.divisor.len() || g.len() != theta.len() {
             return Err(argmin::core::Error::msg("the model returned residuals or a gradient of the wrong length"));
         }
-        let cost: f64 = r.iter().zip(&self.divisor).map(|(v, s)| self.loss.phi(v / s)).sum();
+        let mut cost: f64 = r.iter().zip(&self.divisor).map(|(v, s)| self.loss.phi(v / s)).sum();
         let dp = scale::derivatives(self.scales, theta.as_slice());
-        Ok((cost, DVector::from_fn(g.len(), |k, _| g[k] * dp[k])))
+        let mut gradient: Vec<f64> = (0..g.len()).map(|k| g[k] * dp[k]).collect();
+        if let Some(reg) = self.regularization {
+            cost += reg.penalty(theta.as_slice());
+            reg.add_gradient(theta.as_slice(), &mut gradient);
+        }
+        Ok((cost, DVector::from_vec(gradient)))
     }
 }
 
@@ -826,7 +960,13 @@ fn local_fit_lbfgs(
             .and_then(|s| s.with_tol_objective(t.objective))
             .and_then(|s| s.with_tol_step(t.step))
             .map_err(|e| e.to_string())?;
-        let problem = GradientObjective { model, scales: &scales, divisor: divisor.clone(), loss: config.loss };
+        let problem = GradientObjective {
+            model,
+            scales: &scales,
+            divisor: divisor.clone(),
+            loss: config.loss,
+            regularization: config.regularization.as_ref(),
+        };
         let result = Executor::new(problem, solver)
             .configure(|s| s.param(theta.clone()).max_iters(budget))
             .run()
@@ -856,7 +996,8 @@ fn local_fit_lbfgs(
             };
             let converged = rounds_converged && !out_of_budget && stop.is_some();
             let j = DMatrix::zeros(n, 0);
-            return Ok(local_result(config, &scales, &divisor, theta, r, j, gradient, noise_scales, counters, termination, converged));
+            let penalty = config.regularization.as_ref().map_or(0.0, |reg| reg.penalty(theta.as_slice()));
+            return Ok(local_result(config, &scales, &divisor, theta, r, j, gradient, penalty, noise_scales, counters, termination, converged));
         }
     }
     Err(format!("noise scales still changing after {NOISE_ROUNDS} alternation rounds"))
@@ -879,6 +1020,7 @@ fn local_fit_lm(
         model,
         scales: &scales,
         divisor: vec![1.0; n],
+        regularization: config.regularization.as_ref(),
         jacobian_cache: std::sync::Mutex::new(None),
     };
     let mut counters = Counters::default();
@@ -888,7 +1030,7 @@ fn local_fit_lm(
         update_noise(
             config.loss,
             &estimated,
-            raw.as_slice(),
+            &raw.as_slice()[..n],
             &mut noise_scales,
             &mut problem.divisor,
         )?;
@@ -1033,7 +1175,12 @@ fn finish(
     state: &LmState,
 ) -> LocalFit {
     let loss = config.loss;
+    // Rows past the data are the penalty's (l2 only: their psi is 2 r, their loss r^2).
+    let n = config.sigma.len();
     let gradient = j.tr_mul(&r.map(|v| loss.psi(v)));
+    let penalty = r.rows(n, r.len() - n).norm_squared();
+    let r = r.rows(0, n).into_owned();
+    let j = j.rows(0, n).into_owned();
     let termination = match (stop, state.get_termination_reason()) {
         (Some(t), _) => t.text().to_string(),
         (None, Some(reason)) => reason.text().to_string(),
@@ -1042,11 +1189,12 @@ fn finish(
     // The damping limit is reached when no step, however short, lowers the loss in double
     // precision: a (possibly non-smooth, as for l1) local minimum, so it counts as converged.
     let converged = rounds_converged && stop.is_some();
-    local_result(config, scales, divisor, theta, r, j, gradient, noise_scales, counters, termination, converged)
+    local_result(config, scales, divisor, theta, r, j, gradient, penalty, noise_scales, counters, termination, converged)
 }
 
-/// A local run's result from where it ended: the objective compared across starts is the loss,
-/// or -2 ln L when a noise scale is estimated.
+/// A local run's result from where it ended (`r`, `j` the data's rows only): the objective
+/// compared across starts is the loss, or -2 ln L when a noise scale is estimated, plus the
+/// regularisation penalty.
 #[allow(clippy::too_many_arguments)]
 fn local_result(
     config: &EstimationConfig,
@@ -1056,6 +1204,7 @@ fn local_result(
     r: DVector<f64>,
     j: DMatrix<f64>,
     gradient: DVector<f64>,
+    penalty: f64,
     noise_scales: Vec<f64>,
     counters: Counters,
     termination: String,
@@ -1067,12 +1216,13 @@ fn local_result(
         robust::minus_two_log_likelihood(config.loss, r.as_slice(), &sigma)
     } else {
         loss_value
-    };
+    } + penalty;
     LocalFit {
         p: scale::to_natural(scales, theta.as_slice()),
         theta: theta.as_slice().to_vec(),
         objective,
         loss_value,
+        penalty,
         residuals: r.as_slice().to_vec(),
         gradient: gradient.as_slice().to_vec(),
         jacobian: j,
@@ -1142,7 +1292,7 @@ fn goodness(config: &EstimationConfig, best: &LocalFit, n_noise: usize) -> Goodn
     let aic = m2ll + 2.0 * kf;
     Goodness {
         loss: config.loss.name(),
-        objective: best.objective,
+        objective: best.objective - best.penalty,
         minus_two_log_likelihood: m2ll,
         n,
         k,
@@ -2037,4 +2187,128 @@ mod tests {
             }
         }
     }
+    /// A blurred field: y_j = sum_i K_ji theta_i + noise, K a Gaussian blur of width 3 cells
+    /// over `np` cells, `nr` samples, noise sigma; linear in theta (Scale::Lin), so the
+    /// regularised least-squares problem has a closed form.
+    fn blurred_field(np: usize, nr: usize, sigma: f64, seed: u64) -> (Analytic, DMatrix<f64>, DVector<f64>, Vec<f64>) {
+        let mut rng = StdRng::seed_from_u64(seed);
+        let noise = Normal::new(0.0, sigma).unwrap();
+        let truth: Vec<f64> = (0..np).map(|i| (i as f64 / 5.0).sin()).collect();
+        let k = DMatrix::from_fn(nr, np, |j, i| {
+            let x = j as f64 * (np as f64 - 1.0) / (nr as f64 - 1.0);
+            (-(x - i as f64).powi(2) / (2.0 * 9.0)).exp() / 7.5
+        });
+        let y = &k * DVector::from_column_slice(&truth) + DVector::from_fn(nr, |_, _| noise.sample(&mut rng));
+        let (kk, yy) = (k.clone(), y.clone());
+        let model = Analytic::new(
+            np,
+            nr,
+            Box::new(move |p: &[f64]| {
+                let r = (&kk * DVector::from_column_slice(p) - &yy) / sigma;
+                Ok((r.as_slice().to_vec(), &kk / sigma))
+            }),
+        );
+        (model, k / sigma, y / sigma, truth)
+    }
+
+    fn field_config(np: usize, nr: usize, initial: f64) -> EstimationConfig {
+        let parameters = (0..np).map(|i| param(&format!("t{i}"), initial, -10.0, 10.0, Scale::Lin)).collect();
+        let mut config = EstimationConfig::new(parameters, nr);
+        config.tolerances = Tolerances { gradient: 1e-14, step: 1e-14, objective: 1e-15 };
+        config
+    }
+
+    #[test]
+    fn regularised_lm_is_the_closed_form_tikhonov_solution() {
+        let (np, nr) = (12, 30);
+        let (model, j, y, _) = blurred_field(np, nr, 0.05, 4);
+        let theta0 = DVector::from_element(np, 0.3);
+        for (reg, offset) in [
+            (Regularization::smoothness(np, vec![0..6, 6..12], 0.8).unwrap(), DVector::zeros(np)),
+            (Regularization::ridge(theta0.as_slice(), 2.5).unwrap(), theta0.clone()),
+        ] {
+            let mut config = field_config(np, nr, 0.3);
+            config.regularization = Some(reg.clone());
+            let fit = estimate(&model, &config, &quiet).unwrap();
+            // (J'J + w L'L)^-1 (J'y + w L'L theta0): for smoothness b = 0, for ridge L = I and
+            // b = theta0, so that w L'b is the second term of the formula either way.
+            let (l, b) = reg.operator();
+            let precision = j.tr_mul(&j) + l.tr_mul(l) * reg.weight();
+            let rhs = j.tr_mul(&y) + l.tr_mul(b) * reg.weight();
+            let closed = precision.clone().try_inverse().unwrap() * &rhs;
+            assert_eq!(b, &(l * &offset));
+            for i in 0..np {
+                assert!((fit.best.theta[i] - closed[i]).abs() < 1e-8, "{:?} {i}: {} vs {}", reg.kind(), fit.best.theta[i], closed[i]);
+            }
+            let cov = precision.try_inverse().unwrap();
+            for a in 0..np {
+                for c in 0..np {
+                    let d = (fit.uncertainty.covariance[(a, c)] - cov[(a, c)]).abs();
+                    assert!(d < 1e-9 * cov[(a, a)].max(cov[(c, c)]), "cov {a} {c}");
+                }
+            }
+            // The data misfit and the penalty, separately, at the closed-form solution.
+            let chi2 = (&j * &closed - &y).norm_squared();
+            let penalty = reg.penalty(closed.as_slice());
+            let out = fit.regularization.as_ref().unwrap();
+            assert!((out.data_objective - chi2).abs() < 1e-8 * chi2);
+            assert!((out.penalty - penalty).abs() < 1e-8 * penalty.max(1e-12));
+            assert!((fit.goodness.objective - chi2).abs() < 1e-8 * chi2);
+            assert!((fit.best.objective - chi2 - penalty).abs() < 1e-8 * chi2);
+            // AIC is that of the data misfit (-2 ln L of the data, k = np).
+            assert!((fit.goodness.aic - fit.goodness.minus_two_log_likelihood - 2.0 * np as f64).abs() < 1e-9);
+            // edf = tr(cov J'J) lies strictly between 0 and np.
+            assert!(out.effective_parameters > 0.0 && out.effective_parameters < np as f64);
+        }
+    }
+
+    #[test]
+    fn discrepancy_rule_lands_chi_square_on_n_data() {
+        let (np, nr) = (30, 60);
+        let (model, _, _, truth) = blurred_field(np, nr, 0.01, 9);
+        let mut config = field_config(np, nr, 0.0);
+        config.regularization = Some(Regularization::smoothness(np, vec![0..np], 0.0).unwrap());
+        config.weight_rule = Some(WeightRule::Discrepancy);
+        let fit = estimate(&model, &config, &quiet).unwrap();
+        let out = fit.regularization.as_ref().unwrap();
+        let choice = out.choice.as_ref().unwrap();
+        assert!(choice.bracketed, "{:?}", choice.trials);
+        assert_eq!(choice.target, nr as f64);
+        assert!((choice.tolerance - discrepancy::TOLERANCE_SD * (2.0 * nr as f64).sqrt()).abs() < 1e-12);
+        // The reported fit is at the chosen weight, and its chi^2 on the target within the
+        // search's tolerance (or the bracket collapsed to 0.5% of w, whose chi^2 change is far
+        // smaller than that tolerance for this problem).
+        assert_eq!(out.weight, choice.weight);
+        assert!((out.data_objective - nr as f64).abs() <= choice.tolerance, "chi2 {} trials {:?}", out.data_objective, choice.trials);
+        // The trials' chi^2 grows with the weight (the rule's premise), checked on the sorted trials.
+        let mut t = choice.trials.clone();
+        t.sort_by(|a, b| a.weight.total_cmp(&b.weight));
+        assert!(t.windows(2).all(|w| w[1].chi2 >= w[0].chi2 - 1e-6), "{t:?}");
+        // The smoothed field is near the truth: within 3 posterior SEs at most cells.
+        let inside = (0..np)
+            .filter(|&i| (fit.best.theta[i] - truth[i]).abs() <= 3.0 * fit.uncertainty.parameters[i].std_error_theta)
+            .count();
+        assert!(inside >= np * 9 / 10, "{inside} of {np}");
+        eprintln!("discrepancy: weight {:.4e}, chi2 {:.3}, {} trials, inside {inside}/{np}", out.weight, out.data_objective, choice.trials.len());
+    }
+
+    #[test]
+    fn regularisation_needs_l2_and_known_sigma_for_auto() {
+        let (model, _, _, _) = blurred_field(4, 10, 0.1, 1);
+        let mut config = field_config(4, 10, 0.0);
+        config.regularization = Some(Regularization::ridge(&[0.0; 4], 1.0).unwrap());
+        config.loss = Loss::L1;
+        let e = estimate(&model, &config, &quiet).unwrap_err();
+        assert!(e.to_string().contains("l2"), "{e}");
+        config.loss = Loss::L2;
+        config.weight_rule = Some(WeightRule::Discrepancy);
+        config.noise = Some(NoiseGroups { group_of: vec![0; 10], names: vec!["y".into()], estimate: vec![true] });
+        let e = estimate(&model, &config, &quiet).unwrap_err();
+        assert!(e.to_string().contains("known noise sigmas"), "{e}");
+        config.regularization = Some(Regularization::ridge(&[0.0; 3], 1.0).unwrap());
+        config.weight_rule = None;
+        config.noise = None;
+        assert!(matches!(estimate(&model, &config, &quiet).unwrap_err(), EstimationError::Dimension { .. }));
+    }
+
 }

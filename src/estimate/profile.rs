@@ -65,6 +65,13 @@ pub fn profile(
     // The parameters' profiles are independent: they run in parallel, each the same whatever the
     // number of threads, and come back in parameter order.
     progress(0);
+    // The profiles of a regularised fit use the weight the fit used (chosen, when by a rule).
+    let mut config = config.clone();
+    if let (Some(r), Some(outcome)) = (&config.regularization, &fit.regularization) {
+        config.regularization = Some(r.with_weight(outcome.weight).map_err(|e| EstimationError::Invalid(e.to_string()))?);
+        config.weight_rule = None;
+    }
+    let config = &config;
     let done = AtomicUsize::new(0);
     (0..config.parameters.len())
         .into_par_iter()
@@ -90,7 +97,7 @@ fn profile_one(model: &dyn ResidualModel, config: &EstimationConfig, fit: &Estim
     let centre = ProfilePoint {
         value: fit.best.p[k],
         objective: fit.best.objective,
-        minus_two_log_likelihood: fit.goodness.minus_two_log_likelihood,
+        minus_two_log_likelihood: fit.goodness.minus_two_log_likelihood + fit.best.penalty,
     };
     let mut points = vec![(theta_hat, centre.clone())];
     let mut notes = Vec::new();
@@ -175,10 +182,15 @@ fn point_fit(
     start: &[f64],
 ) -> Result<(ProfilePoint, Vec<f64>), String> {
     let held = HeldParameter::new(model, k, value);
+    // A regularised fit is profiled on -2 ln L + penalty (the -2 log posterior of the penalty
+    // read as a prior), the held parameter's terms of the penalty moving into its offset.
+    let theta_k = scale::to_optimiser(&[config.parameters[k].scale], &[value])[0];
+    let regularization = config.regularization.as_ref().map(|r| r.hold(k, theta_k));
     if config.parameters.len() == 1 {
         let e = held.evaluate(&[], false).map_err(|e| e.message)?;
         let (objective, m2ll) = super::objective_of(config, e.residuals.as_slice())?;
-        return Ok((ProfilePoint { value, objective, minus_two_log_likelihood: m2ll }, vec![value]));
+        let penalty = regularization.as_ref().map_or(0.0, |r| r.penalty(&[]));
+        return Ok((ProfilePoint { value, objective: objective + penalty, minus_two_log_likelihood: m2ll + penalty }, vec![value]));
     }
     let reduced = EstimationConfig {
         parameters: config
@@ -198,12 +210,15 @@ fn point_fit(
             })
             .collect(),
         starts: 1,
+        regularization,
+        weight_rule: None,
         ..config.clone()
     };
     let e = estimate(&held, &reduced, &|_| {}).map_err(|e| e.to_string())?;
     let mut p = e.best.p.clone();
     p.insert(k, value);
-    Ok((ProfilePoint { value, objective: e.best.objective, minus_two_log_likelihood: e.goodness.minus_two_log_likelihood }, p))
+    let m2ll = e.goodness.minus_two_log_likelihood + e.best.penalty;
+    Ok((ProfilePoint { value, objective: e.best.objective, minus_two_log_likelihood: m2ll }, p))
 }
 
 /// `model` with parameter `k` held at `value`: the residuals of the others.
@@ -444,4 +459,36 @@ mod tests {
         let (first, last) = (pr.points[0].value, pr.points[pr.points.len() - 1].value);
         assert!((first - 0.5).abs() < 1e-12 && (last - 2.0).abs() < 1e-12, "{first} .. {last}");
     }
+
+    /// With a quadratic penalty, -2 ln L + penalty of the line is still exactly quadratic: the
+    /// profile of each parameter (the penalty's held terms moved into its offset) gives the
+    /// posterior Wald interval, estimate +- sqrt(3.841) SE with SE from (J'J + w L'L)^-1.
+    #[test]
+    #[allow(clippy::single_range_in_vec_init)]
+    fn regularised_linear_profile_interval_is_the_posterior_wald_interval() {
+        let (model, t) = line();
+        for reg in [
+            crate::estimate::Regularization::ridge(&[1.0, -1.0], 3000.0).unwrap(),
+            crate::estimate::Regularization::smoothness(2, vec![0..2], 2000.0).unwrap(),
+        ] {
+            let mut config = EstimationConfig::new(
+                vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
+                t.len(),
+            );
+            config.regularization = Some(reg.clone());
+            let fit = estimate(&model, &config, &|_| {}).unwrap();
+            let plain = estimate(&model, &EstimationConfig { regularization: None, ..config.clone() }, &|_| {}).unwrap();
+            let profiles = profile(&model, &config, &fit, &|_| {}).unwrap();
+            for (k, pr) in profiles.iter().enumerate() {
+                let u = &fit.uncertainty.parameters[k];
+                // The penalty must matter, or the test would not tell the two covariances apart.
+                assert!(u.std_error < 0.9 * plain.uncertainty.parameters[k].std_error, "{:?}", reg.kind());
+                let half = THRESHOLD_95.sqrt() * u.std_error;
+                let (lo, hi) = (pr.ci95[0].unwrap(), pr.ci95[1].unwrap());
+                assert!((lo - (u.estimate - half)).abs() <= 1e-6 * u.std_error, "{:?} {}: {lo}", reg.kind(), pr.name);
+                assert!((hi - (u.estimate + half)).abs() <= 1e-6 * u.std_error, "{:?} {}: {hi}", reg.kind(), pr.name);
+            }
+        }
+    }
+
 }
