@@ -274,7 +274,7 @@ pub fn configuration(
         config.regularization = Some(
             penalty.map_err(|e| EstimationError::Invalid(format!("fit.regularization: {e}")))?,
         );
-        config.weight_rule = r.weight.is_none().then_some(WeightRule::Discrepancy);
+        config.weight_rule = r.weight.is_none().then_some(WeightRule::Evidence);
     }
     Ok(config)
 }

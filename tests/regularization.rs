@@ -122,25 +122,35 @@ fn the_field_problem_recovers_its_profiles() {
     let run = fit(&problem, Overrides::default(), &|_| {}).expect("fits");
     let est = &run.estimate;
     let reg = est.regularization.as_ref().expect("regularised");
-    let choice = reg.choice.as_ref().expect("weight chosen by the discrepancy principle");
+    let choice = reg.choice.as_ref().expect("weight chosen by a rule");
+    assert_eq!(choice.rule, ident::estimate::WeightRule::Evidence);
+    assert!(choice.bracketed, "the evidence fixed point converged: {:?}", choice.trials);
     let n = est.goodness.n as f64;
     assert_eq!(n, 6.0 * 601.0);
-    // The discrepancy band: chi^2 / n within the search's tolerance, 0.1 sqrt(2n) / n.
+    // The discrepancy band: with known sigmas chi^2 of a fit within the noise is n within
+    // 1.96 sqrt(2n) (95%), the band the choice records.
     let chi2_per_n = reg.data_objective / n;
+    assert!((choice.tolerance - 1.96 * (2.0 * n).sqrt()).abs() < 1e-9);
     assert!((reg.data_objective - n).abs() <= choice.tolerance, "chi2/n = {chi2_per_n}, trials {:?}", choice.trials);
-    assert!(choice.bracketed);
     // The profiles: the estimate is much nearer the truth than the flat start is (the start is
-    // off by 13-20% at the layers' faces; the smoothed estimate by the smoothing bias).
+    // off by 13-20% at the layers' faces).
     let log_error = |p: &[f64]| -> f64 {
         (p.iter().zip(&truth).map(|(a, t)| (a / t).log10().powi(2)).sum::<f64>() / truth.len() as f64).sqrt()
     };
     let start: Vec<f64> = problem.estimated().iter().map(|q| q.initial).collect();
     assert!(log_error(&est.best.p) < 0.1 * log_error(&start), "{} vs {}", log_error(&est.best.p), log_error(&start));
-    // Coverage. The posterior bands hold the truth at a rate of 95% only when the penalty, read
-    // as a Gaussian prior, fits the field; the weight of the discrepancy principle here is about
-    // a hundred times larger than the truth's own roughness calls for (see the next test), so its
-    // bands are narrower than the smoothing bias at some cells, and the fit says so in a
-    // warning. The claim held to is the brief's "most cells": at least half.
+    // The weight of largest evidence is the data's estimate of the prior the bands assume; the
+    // one the truth itself calls for (next test) is m / |L theta_true|^2. A single realisation
+    // places it within a factor of ten of that.
+    let theta: Vec<f64> = truth.iter().map(|v| v.log10()).collect();
+    let groups = problem.fit.regularization.as_ref().unwrap().groups.clone();
+    let roughness: f64 = groups.iter().flat_map(|g| (g.start..g.end - 1).map(|i| (theta[i + 1] - theta[i]).powi(2))).sum();
+    let m = groups.iter().map(|g| g.len() - 1).sum::<usize>() as f64;
+    let ratio = reg.weight / (m / roughness);
+    assert!((0.1..10.0).contains(&ratio), "evidence weight {:.4e} is {ratio:.2} times the truth's", reg.weight);
+    // Coverage: with the prior fitting the field the 95% bands hold about 38 of the 40 cells;
+    // the cells are correlated, so the count varies more than a binomial's sd of 1.4: at least
+    // 34 is asked, as at the truth's weight.
     let inside: Vec<bool> = est
         .uncertainty
         .parameters
@@ -149,8 +159,8 @@ fn the_field_problem_recovers_its_profiles() {
         .map(|(u, t)| u.ci95[0] <= *t && *t <= u.ci95[1])
         .collect();
     let count = inside.iter().filter(|b| **b).count();
-    assert!(count * 2 >= truth.len(), "{count} of {} inside", truth.len());
-    assert!(est.uncertainty.warnings.iter().any(|w| w.contains("evidence")), "{:?}", est.uncertainty.warnings);
+    assert!(count >= 34, "{count} of {} inside", truth.len());
+    assert!(!est.uncertainty.warnings.iter().any(|w| w.contains("evidence")), "{:?}", est.uncertainty.warnings);
     eprintln!(
         "ex3-field: weight {:.4e} after {} trials, chi2/n {chi2_per_n:.5}, {count} of 40 true values inside the 95% band \
          (k2 {}, k4 {}), edf {:.2}, wall {:.1} s",

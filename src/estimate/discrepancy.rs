@@ -51,15 +51,22 @@ use super::{estimate_at_weight, scale, Estimate, EstimationConfig, EstimationErr
 pub enum WeightRule {
     /// chi^2 of the data = n_data (known sigmas).
     Discrepancy,
+    /// The weight of largest evidence (marginal likelihood) under the Gaussian-prior reading of
+    /// the penalty, by MacKay's fixed point (known sigmas): what `weight = "auto"` uses.
+    Evidence,
 }
 
 impl WeightRule {
     pub fn name(self) -> &'static str {
         match self {
             WeightRule::Discrepancy => "discrepancy principle (Morozov): chi^2 of the data = n_data",
+            WeightRule::Evidence => "largest evidence (MacKay's fixed point): w |L theta|^2 = effective parameters the penalty constrains",
         }
     }
 }
+
+/// The fixed-point iteration stops when the weight changes by less than this in log10 (0.5%).
+pub const EVIDENCE_DECADES: f64 = 2e-3;
 
 /// The search stops when |chi^2 - n| <= TOLERANCE_SD sqrt(2n): a tenth of chi^2's own standard
 /// deviation, finer than the noise can place the target.
@@ -131,6 +138,83 @@ pub fn choose(
     rule: WeightRule,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Estimate, EstimationError> {
+    match rule {
+        WeightRule::Discrepancy => discrepancy(model, config, progress),
+        WeightRule::Evidence => evidence(model, config, progress),
+    }
+}
+
+/// MacKay's fixed point for the weight of largest evidence: with the penalty read as a Gaussian
+/// prior exp(-P/2), P = w |L theta - b|^2 of rank r over k parameters, the evidence of w is
+/// stationary where `P(theta_w) = gamma(w) - (k - r)`, gamma = tr((J'J + w L'L)^-1 J'J) the
+/// effective number of parameters (MacKay 1992, "Bayesian interpolation", Neural Computation 4,
+/// eq. 4.9, with the prior's null space taken out). Each step re-estimates
+/// `w' = w (gamma - (k - r)) / P` from a fit at w warm-started from the previous one, until w
+/// moves by less than [`EVIDENCE_DECADES`].
+///
+/// Why this rule for "auto": the standard errors of a regularised fit are the posterior ones of
+/// that same Gaussian prior, and they are honest only when the prior fits the field; the weight
+/// of largest evidence is the one the data find most consistent with it. The discrepancy
+/// principle instead smooths as far as the noise allows, and with thousands of samples over a
+/// few dozen parameters that is far more than the field needs (on ex3-field a hundred times the
+/// weight its truth calls for, with bands holding 24 of 40 true cells, against all but a few
+/// at the evidence weight). Its chi^2 is reported beside the discrepancy target.
+fn evidence(model: &dyn ResidualModel, config: &EstimationConfig, progress: &(dyn Fn(usize) + Sync)) -> Result<Estimate, EstimationError> {
+    let Some(reg) = config.regularization.clone() else {
+        return Err(EstimationError::Invalid("a weight rule needs a regularisation".into()));
+    };
+    let n = config.sigma.len() as f64;
+    let (k, r) = (config.parameters.len() as f64, reg.rank() as f64);
+    let mut trials: Vec<Trial> = Vec::new();
+    let mut start: Vec<f64> = config.parameters.iter().map(|q| q.initial).collect();
+    let mut weight = first_weight(model, config)?;
+    let mut note = None;
+    let mut converged = false;
+    while trials.len() < MAX_TRIALS {
+        let c = trial_config(config, &reg, weight, &start, 1)?;
+        let e = estimate_at_weight(model, &c, &|_| {})?;
+        let Some(out) = e.regularization.as_ref() else { break };
+        trials.push(Trial { weight, chi2: e.goodness.objective, penalty: out.penalty });
+        start = e.best.p.clone();
+        let determined = out.effective_parameters - (k - r);
+        if !(determined > 0.0 && out.penalty > 0.0) {
+            note = Some(format!(
+                "at weight {weight:.3e} the penalty ({:.3e}) or the parameters it constrains ({determined:.3}) vanished; \
+                 that weight is taken",
+                out.penalty
+            ));
+            break;
+        }
+        let next = weight * determined / out.penalty;
+        // A step of at most two decades keeps the warm start near the next estimate.
+        let next = next.clamp(weight * 1e-2, weight * 1e2);
+        let moved = (next.log10() - weight.log10()).abs();
+        weight = next;
+        if moved < EVIDENCE_DECADES {
+            converged = true;
+            break;
+        }
+    }
+    if !converged && note.is_none() {
+        note = Some(format!("the fixed point moved by more than {EVIDENCE_DECADES} decades after {MAX_TRIALS} trials; the last weight is taken"));
+    }
+    let c = trial_config(config, &reg, weight, &start, config.starts)?;
+    let mut e = estimate_at_weight(model, &c, progress)?;
+    if let Some(out) = e.regularization.as_mut() {
+        // The discrepancy target and its 95% band, for the report's comparison.
+        let tolerance = 1.96 * (2.0 * n).sqrt();
+        out.choice = Some(WeightChoice { rule: WeightRule::Evidence, target: n, tolerance, trials, weight, bracketed: converged, note });
+    }
+    Ok(e)
+}
+
+/// The discrepancy principle's search (see the module documentation).
+fn discrepancy(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Estimate, EstimationError> {
+    let rule = WeightRule::Discrepancy;
     let Some(reg) = config.regularization.clone() else {
         return Err(EstimationError::Invalid("a weight rule needs a regularisation".into()));
     };

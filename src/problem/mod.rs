@@ -893,7 +893,7 @@ impl Loader<'_> {
                 return Err(self.invalid(
                     format!("{key}.weight"),
                     format!(
-                        "\"auto\" chooses the weight by the discrepancy principle, which needs known sigmas; the sigma \
+                        "\"auto\" chooses the weight by its evidence with the noise levels known, which needs known sigmas; the sigma \
                          of output {:?} is \"estimate\": give it, or a numeric weight",
                         o.output
                     ),

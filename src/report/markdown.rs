@@ -410,14 +410,32 @@ fn regularization(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Resul
          below are those of the data misfit, with k the number of estimated parameters.\n"
     )?;
     if r.auto {
-        writeln!(
-            out,
-            "Weight search: target chi-square {} (n_data), accepted within {} (a tenth of its standard deviation \
-             sqrt(2 n)), {} trial fits, each warm-started from the previous; the chosen weight then got the full multistart.\n",
-            sig(r.target, 6),
-            sig(r.tolerance, 3),
-            r.trials.len()
-        )?;
+        if r.rule.starts_with("largest evidence") {
+            let inside = (r.data_misfit - r.target).abs() <= r.tolerance;
+            writeln!(
+                out,
+                "Weight: the largest evidence (marginal likelihood) of the data under the penalty read as a Gaussian \
+                 prior, the reading the standard errors above rest on: MacKay's fixed point w' = w (gamma - (k - r)) / P, \
+                 gamma the effective number of parameters, k - r the directions the penalty leaves free, P the penalty, \
+                 {} trial fits, each warm-started from the previous; the chosen weight then got the full multistart. The \
+                 data misfit {} is {} the discrepancy band n_data +- 1.96 sqrt(2 n) = {} +- {} that a fit within the noise \
+                 falls in.\n",
+                r.trials.len(),
+                sig(r.data_misfit, 6),
+                if inside { "inside" } else { "outside" },
+                sig(r.target, 6),
+                sig(r.tolerance, 3)
+            )?;
+        } else {
+            writeln!(
+                out,
+                "Weight search: target chi-square {} (n_data), accepted within {} (a tenth of its standard deviation \
+                 sqrt(2 n)), {} trial fits, each warm-started from the previous; the chosen weight then got the full multistart.\n",
+                sig(r.target, 6),
+                sig(r.tolerance, 3),
+                r.trials.len()
+            )?;
+        }
         let rows: Vec<Vec<String>> =
             r.trials.iter().enumerate().map(|(i, (w, c))| vec![(i + 1).to_string(), sig(*w, 5), sig(*c, 8)]).collect();
         table(out, &["trial", "weight", "chi-square of the data"], &rows)?;
@@ -425,10 +443,10 @@ fn regularization(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Resul
             writeln!(out, "Note: {}\n", cell(note))?;
         }
         if !r.bracketed {
-            writeln!(out, "The target was not bracketed: the weight is the end of the range searched.\n")?;
+            writeln!(out, "The rule did not converge: the weight is the last one tried.\n")?;
         }
         if let Some(file) = plots.file(&Kind::Discrepancy) {
-            image(out, "discrepancy principle: chi-square against weight", file)?;
+            image(out, "chi-square of the data against the trial weights, with the discrepancy band", file)?;
         }
     }
     for (g, members) in r.groups.iter().enumerate() {

@@ -629,7 +629,7 @@ fn discrepancy(s: &FitSummary) -> Result<String, String> {
     canvas(|root| {
         let mut chart = axes(
             root,
-            "Regularisation weight: discrepancy principle",
+            if r.rule.starts_with("largest evidence") { "Regularisation weight: largest evidence" } else { "Regularisation weight: discrepancy principle" },
             (x0..x1, y0..y1),
             ("log10 weight", "chi-square of the data"),
             (3, 5),
@@ -638,7 +638,7 @@ fn discrepancy(s: &FitSummary) -> Result<String, String> {
             chart
                 .draw_series(LineSeries::new(vec![(x0, r.target), (x1, r.target)], GREY_.stroke_width(2)))
                 .map_err(message)?
-                .label(format!("target n_data = {}", sig(r.target, 6)))
+                .label(format!("n_data = {} (discrepancy)", sig(r.target, 6)))
                 .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREY_.stroke_width(2)));
             if r.tolerance.is_finite() {
                 for edge in [r.target - r.tolerance, r.target + r.tolerance] {

@@ -2,6 +2,8 @@
 //! command-line contract of SPEC.md (exit 0 success, 1 failure with one line on stderr, 2 wrong
 //! usage, never a panic).
 
+#![allow(dead_code)]
+
 use std::path::Path;
 use std::process::Command;
 
