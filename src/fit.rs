@@ -79,7 +79,7 @@ pub struct OptimiserChoice {
 
 /// Resolves `[fit] method` and `gradient` ("auto" or not given) for a problem with `n_params`
 /// estimated parameters.
-pub fn choose_optimiser(method: Option<MethodChoice>, gradient: GradientKind, n_params: usize) -> Result<OptimiserChoice, FitError> {
+pub fn choose_optimiser(method: Option<MethodChoice>, gradient: Option<GradientKind>, n_params: usize) -> Result<OptimiserChoice, FitError> {
     use estimate::Method::{Lbfgs, Lm};
     let by_size = || {
         if n_params >= LBFGS_CROSSOVER {
@@ -89,19 +89,19 @@ pub fn choose_optimiser(method: Option<MethodChoice>, gradient: GradientKind, n_
         }
     };
     let (method, reason) = match (method, gradient) {
-        (Some(MethodChoice::Lm), GradientKind::Adjoint) => return Err(FitError::AdjointWithLm),
+        (Some(MethodChoice::Lm), Some(GradientKind::Adjoint)) => return Err(FitError::AdjointWithLm),
         (Some(MethodChoice::Lm), _) => (Lm, "method \"lm\" in the problem file".to_string()),
         (Some(MethodChoice::Lbfgs), _) => (Lbfgs, "method \"lbfgs\" in the problem file".to_string()),
-        (None, GradientKind::Adjoint) | (Some(MethodChoice::Auto), GradientKind::Adjoint) => {
+        (None | Some(MethodChoice::Auto), Some(GradientKind::Adjoint)) => {
             (Lbfgs, "the adjoint gives the objective's gradient, not the Jacobian LM needs".to_string())
         }
-        (None, GradientKind::Auto) | (Some(MethodChoice::Auto), _) => by_size(),
+        (None, Some(GradientKind::Auto)) | (Some(MethodChoice::Auto), _) => by_size(),
         (None, _) => (Lm, "the default".to_string()),
     };
     let gradient = match (method, gradient) {
-        (Lm, GradientKind::Auto) => GradientKind::Forward,
-        (Lbfgs, GradientKind::Auto) => GradientKind::Adjoint,
-        (_, g) => g,
+        (Lm, None | Some(GradientKind::Auto)) => GradientKind::Forward,
+        (Lbfgs, None | Some(GradientKind::Auto)) => GradientKind::Adjoint,
+        (_, Some(g)) => g,
     };
     Ok(OptimiserChoice { method, gradient, reason })
 }
@@ -144,7 +144,7 @@ fn fit_then<T>(
 ) -> Result<(FitRun, T), FitError> {
     let clock = Instant::now();
     problem.require_data()?;
-    let requested = overrides.gradient.unwrap_or(problem.fit.gradient);
+    let requested = overrides.gradient.or(problem.fit.gradient);
     let choice = choose_optimiser(problem.fit.method, requested, problem.estimated().len())?;
     let gradient = choice.gradient;
     // The Jacobian (for LM, and for the uncertainty at an L-BFGS estimate) by forward
@@ -331,4 +331,40 @@ fn noise_groups(problem: &Problem, slots: &[objective::Slot]) -> Option<NoiseGro
     }
     let names = names.into_iter().map(|n| if n.is_empty() { "fixed sigma".to_string() } else { n }).collect();
     Some(NoiseGroups { group_of, names, estimate })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use estimate::Method::{Lbfgs, Lm};
+
+    /// Every combination of `[fit] method` and `gradient` (given or not) resolves as the
+    /// documentation of `choose_optimiser` and SPEC.md say; only lm with the adjoint is refused.
+    #[test]
+    fn optimiser_choice_follows_method_gradient_and_size() {
+        use GradientKind::{Adjoint, Auto, Fd, Forward};
+        let small = LBFGS_CROSSOVER - 1;
+        let large = LBFGS_CROSSOVER;
+        let cases = [
+            (None, None, small, Lm, Forward),
+            (None, None, large, Lm, Forward),
+            (None, Some(Fd), large, Lm, Fd),
+            (None, Some(Adjoint), small, Lbfgs, Adjoint),
+            (None, Some(Auto), small, Lm, Forward),
+            (None, Some(Auto), large, Lbfgs, Adjoint),
+            (Some(MethodChoice::Lm), None, large, Lm, Forward),
+            (Some(MethodChoice::Lm), Some(Auto), large, Lm, Forward),
+            (Some(MethodChoice::Lbfgs), None, small, Lbfgs, Adjoint),
+            (Some(MethodChoice::Lbfgs), Some(Forward), small, Lbfgs, Forward),
+            (Some(MethodChoice::Auto), None, small, Lm, Forward),
+            (Some(MethodChoice::Auto), None, large, Lbfgs, Adjoint),
+            (Some(MethodChoice::Auto), Some(Adjoint), small, Lbfgs, Adjoint),
+        ];
+        for (method, gradient, n, want_method, want_gradient) in cases {
+            let c = choose_optimiser(method, gradient, n).unwrap();
+            assert_eq!((c.method, c.gradient), (want_method, want_gradient), "{method:?} {gradient:?} n = {n}");
+            assert!(!c.reason.is_empty());
+        }
+        assert!(matches!(choose_optimiser(Some(MethodChoice::Lm), Some(Adjoint), 2), Err(FitError::AdjointWithLm)));
+    }
 }

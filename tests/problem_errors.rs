@@ -423,7 +423,7 @@ fn defaults_are_filled_in() {
     assert_eq!((p.solver.rtol, p.solver.atol), (DEFAULT_RTOL, DEFAULT_ATOL));
     assert_eq!((DEFAULT_RTOL, DEFAULT_ATOL), (1e-8, 1e-10), "SPEC.md's defaults");
     assert_eq!(p.fit.loss, Loss::L2);
-    assert_eq!(p.fit.gradient, GradientKind::Forward);
+    assert_eq!(p.fit.gradient, None);
     assert_eq!((p.fit.huber_delta, p.fit.starts, p.fit.seed, p.fit.max_iter), (1.345, 10, 1, 200));
     assert!(p.fit.warm_up, "the warm-up phase is on unless switched off");
     assert_eq!(
@@ -634,7 +634,7 @@ R = { value = 1000.0, rtol = 1e-2 }
     assert_eq!((p.constraints[1].terms.clone(), p.constraints[1].sense), (vec![("R".to_string(), -1.0)], Sense::Le));
     assert_eq!(p.solver.integrator, IntegratorChoice::Method(ident::ode::Method::Esdirk5));
     assert_eq!((p.solver.rtol, p.solver.atol), (1e-6, 1e-9));
-    assert_eq!((p.fit.loss, p.fit.huber_delta, p.fit.gradient), (Loss::Huber, 2.0, GradientKind::Adjoint));
+    assert_eq!((p.fit.loss, p.fit.huber_delta, p.fit.gradient), (Loss::Huber, 2.0, Some(GradientKind::Adjoint)));
     assert_eq!((p.fit.starts, p.fit.seed, p.fit.max_iter, p.fit.warm_up), (4, 7, 50, false));
     let names: Vec<&str> = p.expect.iter().map(|x| x.name.as_str()).collect();
     assert_eq!(names, vec!["R", "sigma.Vc"]);

@@ -246,7 +246,8 @@ pub enum MethodChoice {
 pub struct FitSettings {
     pub loss: Loss,
     pub huber_delta: f64,
-    pub gradient: GradientKind,
+    /// None when the file does not say: forward sensitivities for LM, the adjoint for L-BFGS.
+    pub gradient: Option<GradientKind>,
     /// None when the file does not say: Levenberg-Marquardt, unless the gradient is the
     /// adjoint's (which gives no Jacobian).
     pub method: Option<MethodChoice>,
@@ -839,8 +840,8 @@ impl Loader<'_> {
             None => DEFAULT_SEED,
             Some(s) => u64::try_from(s).map_err(|_| self.invalid("fit.seed", format!("must be at least 0, got {s}")))?,
         };
-        let gradient = raw.gradient.unwrap_or(GradientKind::Forward);
-        if raw.method == Some(MethodChoice::Lm) && gradient == GradientKind::Adjoint {
+        let gradient = raw.gradient;
+        if raw.method == Some(MethodChoice::Lm) && gradient == Some(GradientKind::Adjoint) {
             return Err(self.invalid(
                 "fit.gradient",
                 "\"adjoint\" gives the objective's gradient, not the residuals' Jacobian that method \"lm\" needs; use method = \"lbfgs\" or \"auto\", or gradient = \"forward\"".to_string(),
