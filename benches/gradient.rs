@@ -44,7 +44,7 @@ fn bench() -> Result<(), String> {
     let p: Vec<f64> = problem.estimated().iter().map(|q| q.initial).collect();
     let rss_before = peak_rss_kib();
     let mut times = Vec::new();
-    let mut values = 0;
+    let mut last = ident::ode::Stats::default();
     for _ in 0..repeat.max(1) {
         let before = model.work();
         let clock = Instant::now();
@@ -64,16 +64,14 @@ fn bench() -> Result<(), String> {
             other => return Err(format!("unknown mode {other}")),
         }
         times.push(clock.elapsed().as_secs_f64());
-        let after = model.work();
-        values = after.steps - before.steps;
+        last = model.work() - before;
     }
     times.sort_by(f64::total_cmp);
-    let work = model.work();
-    let runs = repeat.max(1);
     let tape_bytes = if mode == "adjoint" {
-        // 8 n numbers per forward step (ode::adjoint): the forward's half of the steps counted.
+        // 8 n numbers per forward step (ode::adjoint): `steps` counts the forward steps and as
+        // many backward.
         let n = problem.experiments.iter().map(|e| e.x0.len()).max().unwrap_or(0);
-        8 * n * (values / 2) * 8
+        8 * n * (last.steps / 2) * 8
     } else {
         0
     };
@@ -82,11 +80,11 @@ fn bench() -> Result<(), String> {
         problem.name,
         p.len(),
         times[times.len() / 2],
-        work.steps / runs,
-        work.rhs_evals / runs,
-        work.jvp_evals / runs,
-        work.jac_evals / runs,
-        work.factorizations / runs,
+        last.steps,
+        last.rhs_evals,
+        last.jvp_evals,
+        last.jac_evals,
+        last.factorizations,
         peak_rss_kib()
     );
     Ok(())

@@ -62,12 +62,17 @@ pub struct FitRun {
 }
 
 /// Problems with at least this many estimated parameters get L-BFGS on the adjoint gradient
-/// when method and gradient are "auto"; below it Levenberg-Marquardt on forward sensitivities.
-/// Measured on the nozzle wall with per-cell conductivities (benches/README.md, "Choosing the
-/// optimiser"): LM's iterations each integrate one sensitivity direction per parameter, so its
-/// cost per iteration grows with their number, while an L-BFGS iteration costs about one
-/// adjoint gradient whatever their number but takes more iterations.
-pub const LBFGS_CROSSOVER: usize = 30;
+/// when method or gradient is "auto"; below it Levenberg-Marquardt on forward sensitivities.
+/// Measured on the nozzle wall with per-cell conductivities (`benches/optimiser_crossover.py`,
+/// benches/README.md section 7): LM converges in 5 to 9 iterations, each forming the Jacobian
+/// (one sensitivity direction per parameter), L-BFGS in 210 to 470, each one adjoint gradient.
+/// LM was faster at every size measured, 20 to 300 parameters (0.14 to 0.62 of L-BFGS's
+/// time), but the Jacobian's cost relative to the adjoint's grows about as p^1.2 (1.2 at 10
+/// parameters, 41 at 200, section 6), so the two cross where that ratio reaches the iteration
+/// ratio, about 75: near 400 parameters. The number of residuals does not move it: both
+/// methods' time is integration, and LM's normal matrix (residuals times p^2) stays a small
+/// part of it in this range.
+pub const LBFGS_CROSSOVER: usize = 400;
 
 /// The optimiser and gradient a fit runs with, and the reason in words for the report.
 #[derive(Debug, Clone, PartialEq)]

@@ -27,7 +27,7 @@ use std::time::Instant;
 
 use crate::estimate::{robust, EstimationConfig, ResidualModel};
 use crate::fit::{self, FitError};
-use crate::objective::{Differentiation, ProblemResiduals};
+use crate::objective::Differentiation;
 use crate::problem::Problem;
 
 /// Global integration error relative to rtol that the comparison allows (a solve's global error
@@ -193,7 +193,7 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
         Ok(to_optimiser(g))
     })
     .map_err(GradcheckError::Evaluation)?;
-    let adjoint_work = per_run(model_work_since(&model, before), repeat.max(1));
+    let adjoint_work = (model.work() - before) / repeat.max(1);
 
     let fifth_root = rtol.powf(0.2);
     let fd_steps: Vec<f64> = config
@@ -241,29 +241,4 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
         tol_fd,
         adjoint_work,
     })
-}
-
-fn model_work_since(model: &ProblemResiduals, before: crate::ode::Stats) -> crate::ode::Stats {
-    let now = model.work();
-    crate::ode::Stats {
-        steps: now.steps - before.steps,
-        rejected_steps: now.rejected_steps - before.rejected_steps,
-        rhs_evals: now.rhs_evals - before.rhs_evals,
-        jvp_evals: now.jvp_evals - before.jvp_evals,
-        jac_evals: now.jac_evals - before.jac_evals,
-        factorizations: now.factorizations - before.factorizations,
-        newton_iterations: now.newton_iterations - before.newton_iterations,
-    }
-}
-
-fn per_run(s: crate::ode::Stats, runs: usize) -> crate::ode::Stats {
-    crate::ode::Stats {
-        steps: s.steps / runs,
-        rejected_steps: s.rejected_steps / runs,
-        rhs_evals: s.rhs_evals / runs,
-        jvp_evals: s.jvp_evals / runs,
-        jac_evals: s.jac_evals / runs,
-        factorizations: s.factorizations / runs,
-        newton_iterations: s.newton_iterations / runs,
-    }
 }

@@ -132,6 +132,39 @@ pub struct Stats {
     pub newton_iterations: usize,
 }
 
+impl std::ops::Sub for Stats {
+    type Output = Stats;
+    /// The work done between two readings of a running total (`later - earlier`).
+    fn sub(self, o: Stats) -> Stats {
+        Stats {
+            steps: self.steps - o.steps,
+            rejected_steps: self.rejected_steps - o.rejected_steps,
+            rhs_evals: self.rhs_evals - o.rhs_evals,
+            jvp_evals: self.jvp_evals - o.jvp_evals,
+            jac_evals: self.jac_evals - o.jac_evals,
+            factorizations: self.factorizations - o.factorizations,
+            newton_iterations: self.newton_iterations - o.newton_iterations,
+        }
+    }
+}
+
+impl std::ops::Div<usize> for Stats {
+    type Output = Stats;
+    /// The work of one of `runs` equal runs.
+    fn div(self, runs: usize) -> Stats {
+        let runs = runs.max(1);
+        Stats {
+            steps: self.steps / runs,
+            rejected_steps: self.rejected_steps / runs,
+            rhs_evals: self.rhs_evals / runs,
+            jvp_evals: self.jvp_evals / runs,
+            jac_evals: self.jac_evals / runs,
+            factorizations: self.factorizations / runs,
+            newton_iterations: self.newton_iterations / runs,
+        }
+    }
+}
+
 impl std::ops::AddAssign for Stats {
     fn add_assign(&mut self, o: Stats) {
         self.steps += o.steps;
