@@ -12,6 +12,7 @@
 mod catalogue;
 pub mod dc_motor;
 pub mod dc_motor_drive;
+pub mod equations;
 pub mod hydraulic_loop;
 pub mod nonlinear_rlc;
 pub mod nozzle;

@@ -1,0 +1,594 @@
+//! Models written in the problem file (SPEC.md, "Models written in the problem file"): states,
+//! parameters, constants, measured inputs, variables, equations, outputs and breakpoints as
+//! text, compiled by `ident` itself into a [`Model`] with exact derivatives.
+//!
+//! The text is read once into a [`Definition`] (every expression parsed, every name resolved,
+//! every structural rule checked, so that a faulty model is rejected with its key and column
+//! before anything runs). [`Definition::compile`] then builds one model instance per
+//! experiment, with that experiment's constants folded in and its measured inputs attached:
+//! expressions -> hash-consed graph (`graph`) -> register tapes (`tape`), whose forward and
+//! reverse passes give the Jacobian-vector products, the Jacobians and the transposed products
+//! from the derivative rules of `derivatives`. Nothing downstream knows the model was written
+//! as text.
+
+pub mod derivatives;
+pub mod graph;
+pub mod inputs;
+pub mod lexer;
+pub mod parser;
+pub mod tape;
+
+use std::cell::RefCell;
+use std::collections::{BTreeSet, HashMap};
+use std::sync::Mutex;
+
+use graph::{Graph, Kind, Names, NodeId};
+pub use inputs::{Interpolation, Signal};
+use lexer::Fault;
+use parser::Expr;
+use tape::Tape;
+
+use super::{Constants, Model, ModelInfo, Quantity, Sparsity};
+use derivatives::Op;
+
+/// A model as written: the keys of SPEC.md, in the file's order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelText {
+    pub name: String,
+    pub description: String,
+    pub states: Vec<Quantity>,
+    pub parameters: Vec<Quantity>,
+    pub constants: Vec<Quantity>,
+    pub inputs: Vec<(String, Interpolation)>,
+    pub variables: Vec<(String, String)>,
+    /// (state, expression of its derivative), in the order written.
+    pub equations: Vec<(String, String)>,
+    pub outputs: Vec<(String, String)>,
+    pub breakpoints: Vec<String>,
+    /// How the tables are named in messages: "model." for a `[model]` table of a problem
+    /// file, "" for a model file, whose keys stand at the top level.
+    pub prefix: String,
+}
+
+/// A fault of a model's text: the key (`[model.equations] v`) and what is wrong there,
+/// starting with the column of the expression when the fault is inside one.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{key}: {message}")]
+pub struct DefinitionError {
+    pub key: String,
+    pub message: String,
+}
+
+/// A parsed and checked model text, ready to compile per experiment.
+#[derive(Debug, Clone)]
+pub struct Definition {
+    text: ModelText,
+    variables: Vec<Expr>,
+    /// In the order of the states.
+    equations: Vec<Expr>,
+    outputs: Vec<Expr>,
+    breakpoints: Vec<Expr>,
+    symbols: HashMap<String, Symbol>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Symbol {
+    State(usize),
+    Parameter(usize),
+    Constant(usize),
+    Input(usize),
+    Variable(usize),
+}
+
+impl Symbol {
+    fn what(self) -> &'static str {
+        match self {
+            Symbol::State(_) => "a state",
+            Symbol::Parameter(_) => "a parameter",
+            Symbol::Constant(_) => "a constant",
+            Symbol::Input(_) => "an input",
+            Symbol::Variable(_) => "a variable",
+        }
+    }
+}
+
+/// Names every expression may use besides the model's own.
+const RESERVED: &[&str] = &["t", "pi"];
+
+fn is_identifier(name: &str) -> bool {
+    let mut chars = name.chars();
+    chars.next().is_some_and(|c| c.is_alphabetic() || c == '_') && chars.all(|c| c.is_alphanumeric() || c == '_')
+}
+
+/// `ModelInfo` names are `&'static str` (the built-in models' names are literals); the names of
+/// models written at run time are kept once per distinct text, so loading a problem many times
+/// does not grow memory.
+fn intern(s: &str) -> &'static str {
+    static NAMES: Mutex<BTreeSet<&'static str>> = Mutex::new(BTreeSet::new());
+    let mut names = NAMES.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(&n) = names.get(s) {
+        return n;
+    }
+    let leaked: &'static str = Box::leak(s.to_string().into_boxed_str());
+    names.insert(leaked);
+    leaked
+}
+
+impl Definition {
+    /// Parses and checks `text`: names, one equation per state, every expression's syntax,
+    /// names, argument counts and kinds, and the absence of cycles among variables.
+    pub fn new(text: ModelText) -> Result<Definition, DefinitionError> {
+        let p = text.prefix.clone();
+        let fail = |key: String, message: String| DefinitionError { key, message };
+        if text.states.is_empty() {
+            return Err(fail(format!("[{p}states]"), "at least one state is needed".into()));
+        }
+        let mut symbols: HashMap<String, Symbol> = HashMap::new();
+        let groups: [(&str, Vec<&str>, fn(usize) -> Symbol); 5] = [
+            ("states", text.states.iter().map(|q| q.name.as_str()).collect(), Symbol::State),
+            ("parameters", text.parameters.iter().map(|q| q.name.as_str()).collect(), Symbol::Parameter),
+            ("constants", text.constants.iter().map(|q| q.name.as_str()).collect(), Symbol::Constant),
+            ("inputs", text.inputs.iter().map(|(n, _)| n.as_str()).collect(), Symbol::Input),
+            ("variables", text.variables.iter().map(|(n, _)| n.as_str()).collect(), Symbol::Variable),
+        ];
+        for (table, names, symbol) in groups {
+            for (i, name) in names.into_iter().enumerate() {
+                let key = format!("[{p}{table}] {name}");
+                if !is_identifier(name) {
+                    return Err(fail(key, "a name must be letters, digits and _, not starting with a digit".into()));
+                }
+                if RESERVED.contains(&name) {
+                    return Err(fail(key, format!("'{name}' is reserved (t is the time, pi the number)")));
+                }
+                if let Some(other) = symbols.get(name) {
+                    return Err(fail(key, format!("'{name}' is already {}", other.what())));
+                }
+                symbols.insert(name.to_string(), symbol(i));
+            }
+        }
+        let parse = |key: &str, source: &str| -> Result<Expr, DefinitionError> {
+            parser::parse(source).map_err(|f| fail(key.to_string(), format!("column {}: {}", f.column, f.message)))
+        };
+        let mut equations: Vec<Option<Expr>> = vec![None; text.states.len()];
+        for (state, source) in &text.equations {
+            let key = format!("[{p}equations] {state}");
+            let i = match symbols.get(state) {
+                Some(Symbol::State(i)) => *i,
+                _ => {
+                    let states: Vec<&str> = text.states.iter().map(|q| q.name.as_str()).collect();
+                    return Err(fail(key, format!("there is no state '{state}' (states: {})", states.join(", "))));
+                }
+            };
+            equations[i] = Some(parse(&key, source)?);
+        }
+        let mut equations_in_order = Vec::with_capacity(equations.len());
+        for (q, e) in text.states.iter().zip(equations) {
+            match e {
+                Some(e) => equations_in_order.push(e),
+                None => return Err(fail(format!("[{p}states] {}", q.name), format!("has no equation in [{p}equations]"))),
+            }
+        }
+        let variables =
+            text.variables.iter().map(|(n, s)| parse(&format!("[{p}variables] {n}"), s)).collect::<Result<Vec<_>, _>>()?;
+        let mut output_names: BTreeSet<&str> = BTreeSet::new();
+        for (name, _) in &text.outputs {
+            let key = format!("[{p}outputs] {name}");
+            if !is_identifier(name) {
+                return Err(fail(key, "a name must be letters, digits and _, not starting with a digit".into()));
+            }
+            if text.states.iter().any(|q| &q.name == name) {
+                return Err(fail(key, format!("'{name}' is a state, and every state is an output already")));
+            }
+            output_names.insert(name);
+        }
+        let outputs = text.outputs.iter().map(|(n, s)| parse(&format!("[{p}outputs] {n}"), s)).collect::<Result<Vec<_>, _>>()?;
+        let breakpoints = text
+            .breakpoints
+            .iter()
+            .enumerate()
+            .map(|(k, s)| parse(&format!("{p}breakpoints[{}]", k + 1), s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let definition = Definition { text, variables, equations: equations_in_order, outputs, breakpoints, symbols };
+        // Every name, kind and cycle is checked by compiling once with the defaults.
+        let constants: Vec<f64> = definition.text.constants.iter().map(|q| q.default).collect();
+        let signals: Vec<Signal> = definition.text.inputs.iter().map(|(_, i)| Signal::constant(*i, 0.0)).collect();
+        definition.build(&constants, signals)?;
+        Ok(definition)
+    }
+
+    pub fn text(&self) -> &ModelText {
+        &self.text
+    }
+
+    /// The inputs' names and interpolations, in the order of the signals `compile` takes.
+    pub fn inputs(&self) -> &[(String, Interpolation)] {
+        &self.text.inputs
+    }
+
+    /// What `ident models` and reports show: names, defaults, units.
+    pub fn info(&self) -> ModelInfo {
+        let title = if self.text.description.is_empty() { &self.text.name } else { &self.text.description };
+        ModelInfo {
+            kind: intern(&self.text.name),
+            title: intern(title),
+            states: self.text.states.clone(),
+            parameters: self.text.parameters.clone(),
+            constants: self.text.constants.clone(),
+            options: vec![],
+            option_values: vec![],
+            outputs: self.text.outputs.iter().map(|(n, _)| Quantity::new(n.clone(), 0.0, "", "")).collect(),
+        }
+    }
+
+    /// One model instance: the constants overridden by `constants` (each must be a constant
+    /// of the model, finite), the inputs read from `signals` (one per input, in order).
+    pub fn compile(&self, constants: &Constants, signals: Vec<Signal>) -> Result<EquationModel, DefinitionError> {
+        let p = &self.text.prefix;
+        let mut values: Vec<f64> = self.text.constants.iter().map(|q| q.default).collect();
+        for (name, &v) in constants {
+            match self.symbols.get(name) {
+                Some(Symbol::Constant(c)) if v.is_finite() => values[*c] = v,
+                Some(Symbol::Constant(_)) => {
+                    return Err(DefinitionError { key: format!("[{p}constants] {name}"), message: format!("must be finite, got {v}") })
+                }
+                _ => {
+                    let known: Vec<&str> = self.text.constants.iter().map(|q| q.name.as_str()).collect();
+                    return Err(DefinitionError {
+                        key: "constants".into(),
+                        message: format!(
+                            "model '{}' has no constant '{name}' (constants: {})",
+                            self.text.name,
+                            if known.is_empty() { "none".to_string() } else { known.join(", ") }
+                        ),
+                    });
+                }
+            }
+        }
+        if signals.len() != self.text.inputs.len() {
+            return Err(DefinitionError {
+                key: format!("[{p}inputs]"),
+                message: format!("{} signals for {} inputs", signals.len(), self.text.inputs.len()),
+            });
+        }
+        self.build(&values, signals)
+    }
+
+    fn build(&self, constants: &[f64], signals: Vec<Signal>) -> Result<EquationModel, DefinitionError> {
+        let p = self.text.prefix.clone();
+        let mut graph = Graph::default();
+        let mut scope = Scope {
+            definition: self,
+            constants,
+            variables: vec![None; self.variables.len()],
+            stack: Vec::new(),
+            breakpoint: false,
+            fault_in: None,
+        };
+        let top = |graph: &mut Graph, scope: &mut Scope, key: String, e: &Expr| -> Result<NodeId, DefinitionError> {
+            scope.fault_in = None;
+            let result = graph.lower(scope, e).and_then(|(id, kind)| match kind {
+                Kind::Number => Ok(id),
+                Kind::Condition => Err(Fault::new(e.column, "this is a condition; a number is needed here (use if(condition, a, b))")),
+            });
+            result.map_err(|f| {
+                let key = match scope.fault_in {
+                    Some(v) => format!("[{p}variables] {}", self.text.variables[v].0),
+                    None => key,
+                };
+                DefinitionError { key, message: format!("column {}: {}", f.column, f.message) }
+            })
+        };
+        // Variables first, in the file's order, so that a fault inside one is reported there
+        // even when no equation uses it.
+        for (v, (name, _)) in self.text.variables.iter().enumerate() {
+            scope.fault_in = None;
+            if let Err(f) = scope.resolve(&mut graph, name, 1) {
+                let at = scope.fault_in.unwrap_or(v);
+                return Err(DefinitionError {
+                    key: format!("[{p}variables] {}", self.text.variables[at].0),
+                    message: format!("column {}: {}", f.column, f.message),
+                });
+            }
+        }
+        let mut rhs_roots = Vec::with_capacity(self.equations.len());
+        for (q, e) in self.text.states.iter().zip(&self.equations) {
+            rhs_roots.push(top(&mut graph, &mut scope, format!("[{p}equations] {}", q.name), e)?);
+        }
+        let mut output_roots = Vec::with_capacity(self.outputs.len());
+        for ((name, _), e) in self.text.outputs.iter().zip(&self.outputs) {
+            output_roots.push(top(&mut graph, &mut scope, format!("[{p}outputs] {name}"), e)?);
+        }
+        scope.breakpoint = true;
+        let mut breakpoint_roots = Vec::with_capacity(self.breakpoints.len());
+        for (k, e) in self.breakpoints.iter().enumerate() {
+            breakpoint_roots.push(top(&mut graph, &mut scope, format!("{p}breakpoints[{}]", k + 1), e)?);
+        }
+        let n = self.text.states.len();
+        let rhs = Tape::new(&graph, &rhs_roots);
+        let sparsity = sparsity_of(&rhs.state_pattern(n), n);
+        let mut input_times: Vec<f64> = signals.iter().flat_map(|s| s.times.iter().copied()).collect();
+        input_times.sort_by(f64::total_cmp);
+        input_times.dedup();
+        Ok(EquationModel {
+            info: self.info(),
+            outputs: Tape::new(&graph, &output_roots),
+            breakpoints: Tape::new(&graph, &breakpoint_roots),
+            rhs,
+            signals,
+            sparsity,
+            input_times,
+            n_regs: graph.len(),
+        })
+    }
+}
+
+/// Banded when the pattern leaves some band of entries out (the linear solver then works on
+/// the band only), else dense.
+fn sparsity_of(pattern: &[Vec<usize>], n: usize) -> Sparsity {
+    let (mut lower, mut upper) = (0, 0);
+    for (i, row) in pattern.iter().enumerate() {
+        for &j in row {
+            if j < i {
+                lower = lower.max(i - j);
+            } else {
+                upper = upper.max(j - i);
+            }
+        }
+    }
+    if lower + upper + 1 < n {
+        Sparsity::Banded { lower, upper }
+    } else {
+        Sparsity::Dense
+    }
+}
+
+/// Name resolution while a definition is compiled: variables are compiled on first use (and
+/// remembered), with the chain of variables in progress to catch a cycle.
+struct Scope<'a> {
+    definition: &'a Definition,
+    constants: &'a [f64],
+    variables: Vec<Option<NodeId>>,
+    stack: Vec<usize>,
+    /// Breakpoints are times fixed before the integration: parameters and constants only.
+    breakpoint: bool,
+    /// The variable whose expression holds the fault, when it is not the one being compiled.
+    fault_in: Option<usize>,
+}
+
+impl Names for Scope<'_> {
+    fn resolve(&mut self, graph: &mut Graph, name: &str, column: usize) -> Result<NodeId, Fault> {
+        let symbol = self.definition.symbols.get(name).copied();
+        if self.breakpoint && !matches!(symbol, Some(Symbol::Parameter(_) | Symbol::Constant(_))) && name != "pi" {
+            let what = match symbol {
+                Some(s) => format!("'{name}' is {}", s.what()),
+                None if name == "t" => "'t' is the time".to_string(),
+                None => format!("unknown name '{name}'"),
+            };
+            return Err(Fault::new(column, format!("{what}; a breakpoint may use only parameters and constants")));
+        }
+        match symbol {
+            Some(Symbol::State(i)) => Ok(graph.leaf(Op::State, i)),
+            Some(Symbol::Parameter(k)) => Ok(graph.leaf(Op::Param, k)),
+            Some(Symbol::Constant(c)) => Ok(graph.constant(self.constants[c])),
+            Some(Symbol::Input(i)) => Ok(graph.leaf(Op::Input, i)),
+            Some(Symbol::Variable(v)) => {
+                if let Some(id) = self.variables[v] {
+                    return Ok(id);
+                }
+                let definition = self.definition;
+                let names = &definition.text.variables;
+                if let Some(start) = self.stack.iter().position(|&s| s == v) {
+                    let mut chain: Vec<&str> = self.stack[start..].iter().map(|&s| names[s].0.as_str()).collect();
+                    chain.push(name);
+                    if self.fault_in.is_none() {
+                        self.fault_in = self.stack.last().copied();
+                    }
+                    return Err(Fault::new(column, format!("cycle among variables: {}", chain.join(" -> "))));
+                }
+                // The variable being compiled at the top is on the stack too, so that a cycle
+                // through it is seen.
+                self.stack.push(v);
+                let e = &definition.variables[v];
+                let result = graph.lower(self, e);
+                self.stack.pop();
+                match result {
+                    Ok((id, Kind::Number)) => {
+                        self.variables[v] = Some(id);
+                        Ok(id)
+                    }
+                    Ok((_, Kind::Condition)) => {
+                        self.fault_in.get_or_insert(v);
+                        Err(Fault::new(e.column, "a variable must be a number, not a condition"))
+                    }
+                    Err(f) => {
+                        self.fault_in.get_or_insert(v);
+                        Err(f)
+                    }
+                }
+            }
+            None => match name {
+                "t" => Ok(graph.leaf(Op::Time, 0)),
+                "pi" => Ok(graph.constant(std::f64::consts::PI)),
+                _ => Err(Fault::new(column, format!("unknown name '{name}'"))),
+            },
+        }
+    }
+}
+
+/// A compiled model: tapes for the right-hand side, the outputs beyond the states and the
+/// breakpoints, over one register file, with the experiment's measured inputs.
+#[derive(Debug)]
+pub struct EquationModel {
+    info: ModelInfo,
+    rhs: Tape,
+    outputs: Tape,
+    breakpoints: Tape,
+    signals: Vec<Signal>,
+    sparsity: Sparsity,
+    /// Every input's sample times, sorted, once each: kinks (linear) or jumps (previous).
+    input_times: Vec<f64>,
+    n_regs: usize,
+}
+
+thread_local! {
+    /// Register files of the equation models, reused across calls on a thread: values, and
+    /// tangents or adjoints. Grown to the largest model seen.
+    static REGISTERS: RefCell<(Vec<f64>, Vec<f64>)> = const { RefCell::new((Vec::new(), Vec::new())) };
+}
+
+/// Runs `f` with a value register file of `n` and a second one of `n2`, from the thread's
+/// scratch (fresh buffers if a call re-enters, which only a model calling a model would do).
+fn with_registers<R>(n: usize, n2: usize, f: impl FnOnce(&mut [f64], &mut [f64]) -> R) -> R {
+    REGISTERS.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut bufs) => {
+            let (a, b) = &mut *bufs;
+            if a.len() < n {
+                a.resize(n, 0.0);
+            }
+            if b.len() < n2 {
+                b.resize(n2, 0.0);
+            }
+            f(&mut a[..n], &mut b[..n2])
+        }
+        Err(_) => f(&mut vec![0.0; n], &mut vec![0.0; n2]),
+    })
+}
+
+impl EquationModel {
+    /// Instructions of the right-hand side and output tapes.
+    pub fn tape_lengths(&self) -> (usize, usize) {
+        (self.rhs.len(), self.outputs.len())
+    }
+
+    fn jvp(&self, tape: &Tape, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], m: usize, f: &mut [f64], df: &mut [f64]) {
+        let (n, np) = (x.len(), p.len());
+        with_registers(self.n_regs, self.n_regs * m, |regs, dt| {
+            tape.values(regs, t, x, p, &self.signals);
+            tape.root_values(regs, f);
+            tape.tangents(regs, dt, m, |i, j| vx[j * n + i], |k, j| vp[j * np + k], df);
+        })
+    }
+}
+
+impl Model for EquationModel {
+    fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    fn rhs(&self, t: f64, x: &[f64], p: &[f64], dx: &mut [f64]) {
+        with_registers(self.n_regs, 0, |regs, _| {
+            self.rhs.values(regs, t, x, p, &self.signals);
+            self.rhs.root_values(regs, dx);
+        })
+    }
+
+    fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+        self.jvp(&self.rhs, t, x, p, vx, vp, 1, f, df)
+    }
+
+    fn rhs_jvp_many(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
+        let n = x.len();
+        if n == 0 {
+            return;
+        }
+        self.jvp(&self.rhs, t, x, p, vx, vp, vx.len() / n, f, df)
+    }
+
+    fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
+        let n = x.len();
+        // Columns that share no row are seeded together (Curtis-Powell-Reid): within a band of
+        // width lower + upper + 1, columns j and j + width never meet in a row.
+        let (colours, lower, upper) = match self.sparsity {
+            Sparsity::Dense => (n, n, n),
+            Sparsity::Banded { lower, upper } => ((lower + upper + 1).min(n), lower, upper),
+        };
+        with_registers(self.n_regs, self.n_regs * colours + n * colours, |regs, rest| {
+            let (dt, out) = rest.split_at_mut(self.n_regs * colours);
+            self.rhs.values(regs, t, x, p, &self.signals);
+            self.rhs.tangents(regs, dt, colours, |i, j| if i % colours == j { 1.0 } else { 0.0 }, |_, _| 0.0, out);
+            for j in 0..n {
+                let c = j % colours;
+                for i in j.saturating_sub(upper)..(j + lower + 1).min(n) {
+                    set(i, j, out[c * n + i]);
+                }
+            }
+        })
+    }
+
+    fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
+        let (n, np) = (x.len(), p.len());
+        with_registers(self.n_regs, self.n_regs * np + n * np, |regs, rest| {
+            let (dt, out) = rest.split_at_mut(self.n_regs * np);
+            self.rhs.values(regs, t, x, p, &self.signals);
+            self.rhs.tangents(regs, dt, np, |_, _| 0.0, |k, j| if k == j { 1.0 } else { 0.0 }, out);
+            for k in 0..np {
+                for i in 0..n {
+                    set(i, k, out[k * n + i]);
+                }
+            }
+        })
+    }
+
+    fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]) {
+        let n = x.len();
+        y[..n].copy_from_slice(x);
+        if self.outputs.n_roots() == 0 {
+            return;
+        }
+        with_registers(self.n_regs, 0, |regs, _| {
+            self.outputs.values(regs, t, x, p, &self.signals);
+            self.outputs.root_values(regs, &mut y[n..]);
+        })
+    }
+
+    fn outputs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], y: &mut [f64], dy: &mut [f64]) {
+        let n = x.len();
+        y[..n].copy_from_slice(x);
+        dy[..n].copy_from_slice(vx);
+        if self.outputs.n_roots() == 0 {
+            return;
+        }
+        self.jvp(&self.outputs, t, x, p, vx, vp, 1, &mut y[n..], &mut dy[n..])
+    }
+
+    fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+        with_registers(self.n_regs, self.n_regs, |regs, adj| {
+            self.rhs.values(regs, t, x, p, &self.signals);
+            self.rhs.adjoints(regs, adj, lambda, gx, gp);
+        })
+    }
+
+    fn outputs_vjp(&self, t: f64, x: &[f64], p: &[f64], mu: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+        let n = x.len();
+        for (g, m) in gx.iter_mut().zip(&mu[..n]) {
+            *g += m;
+        }
+        if mu[n..].iter().all(|&m| m == 0.0) {
+            return;
+        }
+        with_registers(self.n_regs, self.n_regs, |regs, adj| {
+            self.outputs.values(regs, t, x, p, &self.signals);
+            self.outputs.adjoints(regs, adj, &mu[n..], gx, gp);
+        })
+    }
+
+    fn sparsity(&self) -> Sparsity {
+        self.sparsity
+    }
+
+    fn breakpoints(&self, p: &[f64]) -> Vec<f64> {
+        let mut out = self.input_times.clone();
+        if self.breakpoints.n_roots() > 0 {
+            let mut times = vec![0.0; self.breakpoints.n_roots()];
+            with_registers(self.n_regs, 0, |regs, _| {
+                self.breakpoints.values(regs, 0.0, &[], p, &self.signals);
+                self.breakpoints.root_values(regs, &mut times);
+            });
+            out.extend(times);
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests;
