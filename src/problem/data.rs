@@ -153,6 +153,25 @@ pub fn parse(
     t0: f64,
     needed_by: &str,
 ) -> Result<Table, ProblemError> {
+    parse_columns(path, bytes, time, columns, t0, needed_by, false)
+}
+
+/// As [`parse`] for the columns of measured inputs, which must be known at every sample: an
+/// empty or NaN cell is an error with its row, not a skipped observation.
+pub fn parse_inputs(path: &Path, bytes: Vec<u8>, time: &str, columns: &[&str], needed_by: &str) -> Result<Table, ProblemError> {
+    // An input may start before the integration does; t0 bounds only the observations.
+    parse_columns(path, bytes, time, columns, f64::NEG_INFINITY, needed_by, true)
+}
+
+fn parse_columns(
+    path: &Path,
+    bytes: Vec<u8>,
+    time: &str,
+    columns: &[&str],
+    t0: f64,
+    needed_by: &str,
+    every_cell: bool,
+) -> Result<Table, ProblemError> {
     let rows = Records::scan(&bytes).map_err(|message| ProblemError::data(path, message))?;
     rows.check_fields().map_err(|message| ProblemError::data(path, message))?;
     let frame = read_frame(rows.kept.clone()).map_err(|e| ProblemError::data(path, format!("not a readable CSV file: {e}")))?;
@@ -221,6 +240,15 @@ pub fn parse(
                 Cell::Value(v) => v,
             };
             if value.is_nan() {
+                if every_cell {
+                    return Err(ProblemError::data(
+                        path,
+                        format!(
+                            "{}, column {column:?}: the cell is empty or NaN, and a measured input must be known at every sample",
+                            rows.describe(r)
+                        ),
+                    ));
+                }
                 skipped += 1;
             }
             values.push(value);

@@ -17,9 +17,10 @@ use serde::Deserialize;
 pub use constraints::LinearInequality;
 pub use error::ProblemError;
 
-use crate::model::{self, Constants, Model, ModelError, ModelInfo, OptionValue, Options};
+use crate::model::equations::{Definition, Interpolation, ModelText, Signal};
+use crate::model::{self, Constants, Model, ModelError, ModelInfo, OptionValue, Options, Quantity};
 use crate::ode::Method;
-use schema::{RawExperiment, RawObservable, RawParameter, RawProblem};
+use schema::{Entries, RawEquations, RawExperiment, RawModel, RawObservable, RawParameter, RawProblem};
 
 /// Defaults of SPEC.md's `[solver]` and `[fit]` tables.
 pub const DEFAULT_RTOL: f64 = 1e-8;
@@ -43,7 +44,12 @@ pub struct Problem {
     pub title: String,
     /// The problem file's path as given.
     pub path: PathBuf,
+    /// The built-in kind, or the name of a model written as equations.
     pub model_kind: String,
+    /// The equations, when the model is written in the problem file or a model file.
+    pub definition: Option<std::sync::Arc<Definition>>,
+    /// The model file (`[model] file`), resolved against the problem file's folder.
+    pub model_file: Option<PathBuf>,
     pub options: Options,
     pub constants: Constants,
     /// Of the model built with the problem-level options and constants.
@@ -133,6 +139,23 @@ pub struct Experiment {
     /// The name of the time column (`time`, default "t"): simulated data is written under it.
     pub time_column: String,
     pub observables: Vec<Observable>,
+    /// The measured inputs of a model written as equations, in the model's order.
+    pub inputs: Vec<MeasuredInput>,
+}
+
+/// A model input as an experiment supplies it (`[[experiments.inputs]]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredInput {
+    pub input: String,
+    pub column: String,
+    pub data_file: PathBuf,
+    pub signal: Signal,
+}
+
+/// Where the model comes from: a built-in kind, or equations compiled per experiment.
+enum ModelSource {
+    BuiltIn(String),
+    Equations(std::sync::Arc<Definition>),
 }
 
 impl std::fmt::Debug for Experiment {
@@ -146,6 +169,7 @@ impl std::fmt::Debug for Experiment {
             .field("times", &self.times.len())
             .field("data_file", &self.data_file)
             .field("observables", &self.observables)
+            .field("inputs", &self.inputs.iter().map(|i| &i.input).collect::<Vec<_>>())
             .finish()
     }
 }
@@ -350,6 +374,104 @@ impl Problem {
     }
 }
 
+/// Reads a model file (SPEC.md: the equation keys at its top level); `default_name` names the
+/// model when the file does not.
+pub fn load_model_file(path: &Path, default_name: &str) -> Result<Definition, ProblemError> {
+    let text = std::fs::read_to_string(path).map_err(|e| ProblemError::read(path, &e))?;
+    let raw: RawEquations = toml::from_str(&text).map_err(|e| ProblemError::toml(path, &text, &e))?;
+    definition(path, raw, "", default_name)
+}
+
+/// A model text from its TOML keys, parsed and checked; faults name `path`, the key and the
+/// column. `prefix` is "model." for an inline `[model]`, "" for a model file.
+fn definition(path: &Path, raw: RawEquations, prefix: &str, default_name: &str) -> Result<Definition, ProblemError> {
+    let invalid = |key: String, message: String| ProblemError::invalid(path, key, message);
+    let quantities = |table: &str, entries: Entries| -> Result<Vec<Quantity>, ProblemError> {
+        entries
+            .0
+            .into_iter()
+            .map(|(name, value)| {
+                let key = format!("[{prefix}{table}] {name}");
+                let number = |v: &toml::Value| match v {
+                    toml::Value::Float(f) => Some(*f),
+                    toml::Value::Integer(i) => Some(*i as f64),
+                    _ => None,
+                };
+                let (v, unit, description) = match &value {
+                    toml::Value::Table(t) => {
+                        if let Some(extra) = t.keys().find(|k| !matches!(k.as_str(), "value" | "unit" | "description")) {
+                            return Err(invalid(key, format!("unknown key {extra:?} (expected value, unit, description)")));
+                        }
+                        let text = |k: &str| -> Result<String, ProblemError> {
+                            match t.get(k) {
+                                None => Ok(String::new()),
+                                Some(toml::Value::String(s)) => Ok(s.clone()),
+                                Some(other) => Err(invalid(format!("{key}: {k}"), format!("must be a string, got a {}", other.type_str()))),
+                            }
+                        };
+                        let v = t.get("value").ok_or_else(|| invalid(key.clone(), "needs a `value`".into()))?;
+                        let v = number(v).ok_or_else(|| invalid(format!("{key}: value"), format!("must be a number, got a {}", v.type_str())))?;
+                        (v, text("unit")?, text("description")?)
+                    }
+                    other => {
+                        let v = number(other).ok_or_else(|| {
+                            invalid(key.clone(), format!("must be a number or {{ value, unit, description }}, got a {}", other.type_str()))
+                        })?;
+                        (v, String::new(), String::new())
+                    }
+                };
+                if !v.is_finite() {
+                    return Err(invalid(key, format!("{v} is not a finite number")));
+                }
+                Ok(Quantity::new(name, v, &unit, &description))
+            })
+            .collect()
+    };
+    let expressions = |table: &str, entries: Entries| -> Result<Vec<(String, String)>, ProblemError> {
+        entries
+            .0
+            .into_iter()
+            .map(|(name, value)| match value {
+                toml::Value::String(s) => Ok((name, s)),
+                other => Err(invalid(
+                    format!("[{prefix}{table}] {name}"),
+                    format!("must be an expression in a string, got a {}", other.type_str()),
+                )),
+            })
+            .collect()
+    };
+    let inputs = raw
+        .inputs
+        .0
+        .into_iter()
+        .map(|(name, value)| {
+            let key = format!("[{prefix}inputs] {name}");
+            match &value {
+                toml::Value::String(s) => Interpolation::from_name(s)
+                    .map(|i| (name.clone(), i))
+                    .ok_or_else(|| invalid(key, format!("{s:?} is not \"linear\" or \"previous\""))),
+                other => Err(invalid(key, format!("must be \"linear\" or \"previous\", got a {}", other.type_str()))),
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let name = raw.name.unwrap_or_else(|| default_name.to_string());
+    check_file_name(&name).map_err(|m| invalid(format!("{prefix}name"), m))?;
+    let text = ModelText {
+        name,
+        description: raw.description.unwrap_or_default(),
+        states: quantities("states", raw.states)?,
+        parameters: quantities("parameters", raw.parameters)?,
+        constants: quantities("constants", raw.constants)?,
+        inputs,
+        variables: expressions("variables", raw.variables)?,
+        equations: expressions("equations", raw.equations)?,
+        outputs: expressions("outputs", raw.outputs)?,
+        breakpoints: raw.breakpoints,
+        prefix: prefix.to_string(),
+    };
+    Definition::new(text).map_err(|e| invalid(e.key, e.message))
+}
+
 /// What `name` of a `[[parameters]]` entry or `--set` refers to.
 fn target_of(info: &ModelInfo, name: &str) -> Result<Target, String> {
     if let Some(state) = name.strip_prefix("x0.") {
@@ -431,24 +553,25 @@ impl Loader<'_> {
     fn problem(&self, raw: RawProblem) -> Result<Problem, ProblemError> {
         check_file_name(&raw.name).map_err(|m| self.invalid("name", m))?;
         let title = raw.title.unwrap_or_else(|| raw.name.clone());
-        if raw.model.kind.is_empty() {
-            return Err(self.invalid("model.kind", "must name a model (see `ident models`)"));
-        }
-        let options = self.options(raw.model.options)?;
-        let constants = self.constants("model.constants", raw.model.constants)?;
-        let model = model::build(&raw.model.kind, &options, &constants).map_err(|e| {
-            let key = match e {
-                ModelError::UnknownKind(_) => "model.kind",
-                ModelError::UnknownOption { .. } | ModelError::BadOption { .. } => "model.options",
-                ModelError::UnknownConstant { .. } | ModelError::BadConstant { .. } => "model.constants",
-            };
-            self.invalid(key, e.to_string())
-        })?;
-        let info = model.info().clone();
+        let (source, model_file, options, constants) = self.model_source(&raw.name, raw.model)?;
+        let (info, model_kind, definition) = match &source {
+            ModelSource::BuiltIn(kind) => {
+                let model = model::build(kind, &options, &constants).map_err(|e| {
+                    let key = match e {
+                        ModelError::UnknownKind(_) => "model.kind",
+                        ModelError::UnknownOption { .. } | ModelError::BadOption { .. } => "model.options",
+                        ModelError::UnknownConstant { .. } | ModelError::BadConstant { .. } => "model.constants",
+                    };
+                    self.invalid(key, e.to_string())
+                })?;
+                (model.info().clone(), kind.clone(), None)
+            }
+            ModelSource::Equations(d) => (d.info(), d.text().name.clone(), Some(d.clone())),
+        };
 
         let parameters = self.parameters(&info, raw.parameters)?;
         let constraints = self.constraints(&parameters, raw.constraints)?;
-        let experiments = self.experiments(&raw.model.kind, &options, &constants, &parameters, raw.experiments)?;
+        let experiments = self.experiments(&source, &options, &constants, &parameters, raw.experiments)?;
         let solver = self.solver(raw.solver)?;
         let fit = self.fit(raw.fit)?;
         let report_out = match raw.report.and_then(|r| r.out) {
@@ -460,7 +583,9 @@ impl Loader<'_> {
             name: raw.name,
             title,
             path: self.path.to_path_buf(),
-            model_kind: raw.model.kind,
+            model_kind,
+            definition,
+            model_file,
             options,
             constants,
             info,
@@ -474,6 +599,70 @@ impl Loader<'_> {
         };
         problem.expect = self.expectations(&problem, raw.expect)?;
         Ok(problem)
+    }
+
+    /// `[model]`: a built-in kind, a model file, or equations inline (SPEC.md, "Models written
+    /// in the problem file"), with the options and the problem-level constant overrides.
+    fn model_source(
+        &self,
+        problem_name: &str,
+        mut raw: RawModel,
+    ) -> Result<(ModelSource, Option<PathBuf>, Options, Constants), ProblemError> {
+        let inline = raw.has_equations();
+        if raw.kind.is_some() && (inline || raw.file.is_some()) {
+            return Err(self.invalid("model", "give a built-in `kind` or a model written as equations (inline or `file`), not both"));
+        }
+        if raw.file.is_some() && inline {
+            return Err(self.invalid("model.file", "give the equations inline or in `file`, not both"));
+        }
+        if let Some(kind) = raw.kind.take() {
+            if kind.is_empty() {
+                return Err(self.invalid("model.kind", "must name a model (see `ident models`)"));
+            }
+            let options = self.options(raw.options)?;
+            let constants = self.overrides("model.constants", raw.constants)?;
+            return Ok((ModelSource::BuiltIn(kind), None, options, constants));
+        }
+        if !raw.options.is_empty() {
+            return Err(self.invalid("model.options", "a model written as equations has no options"));
+        }
+        if let Some(file) = raw.file.take() {
+            if file.is_empty() {
+                return Err(self.invalid("model.file", "must not be empty"));
+            }
+            let path = tidy(&self.dir.join(&file));
+            let definition = load_model_file(&path, problem_name).map_err(|e| match e {
+                ProblemError::Read { message, .. } => {
+                    self.invalid(format!("model.file {file:?}"), format!("cannot read {}: {message}", path.display()))
+                }
+                other => other,
+            })?;
+            let constants = self.overrides("model.constants", raw.constants)?;
+            let source = ModelSource::Equations(std::sync::Arc::new(definition));
+            return Ok((source, Some(path), Options::new(), constants));
+        }
+        if !inline {
+            return Err(self.invalid("model.kind", "must name a model (see `ident models`), or the model's equations must be given"));
+        }
+        let equations = raw.take_equations();
+        let definition = definition(self.path, equations, "model.", problem_name)?;
+        Ok((ModelSource::Equations(std::sync::Arc::new(definition)), None, Options::new(), Constants::new()))
+    }
+
+    /// Constant overrides: numbers only.
+    fn overrides(&self, key: &str, raw: Entries) -> Result<Constants, ProblemError> {
+        let mut out = Constants::new();
+        for (name, value) in raw.0 {
+            let v = match value {
+                toml::Value::Float(v) => v,
+                toml::Value::Integer(i) => i as f64,
+                other => {
+                    return Err(self.invalid(format!("{key}.{name:?}"), format!("must be a number, got a {}", other.type_str())))
+                }
+            };
+            out.insert(name, v);
+        }
+        self.constants(key, out)
     }
 
     fn options(&self, raw: BTreeMap<String, toml::Value>) -> Result<Options, ProblemError> {
@@ -584,7 +773,7 @@ impl Loader<'_> {
 
     fn experiments(
         &self,
-        kind: &str,
+        source: &ModelSource,
         options: &Options,
         constants: &Constants,
         parameters: &[Parameter],
@@ -600,7 +789,7 @@ impl Loader<'_> {
             if out.iter().any(|e| e.name == r.name) {
                 return Err(self.invalid(&key, "the name is used twice"));
             }
-            out.push(self.experiment(&key, kind, options, constants, parameters, r)?);
+            out.push(self.experiment(&key, source, options, constants, parameters, r)?);
         }
         Ok(out)
     }
@@ -608,17 +797,35 @@ impl Loader<'_> {
     fn experiment(
         &self,
         key: &str,
-        kind: &str,
+        source: &ModelSource,
         options: &Options,
         constants: &Constants,
         parameters: &[Parameter],
-        r: RawExperiment,
+        mut r: RawExperiment,
     ) -> Result<Experiment, ProblemError> {
         let t0 = self.finite(|| format!("{key}: t0"), r.t0.unwrap_or(0.0))?;
-        let own = self.constants(&format!("{key}: constants"), r.constants)?;
+        let own = self.constants(&format!("{key}: constants"), std::mem::take(&mut r.constants))?;
         let mut merged = constants.clone();
         merged.extend(own);
-        let model = model::build(kind, options, &merged).map_err(|e| self.invalid(format!("{key}: constants"), e.to_string()))?;
+        let (model, inputs): (Box<dyn Model>, Vec<MeasuredInput>) = match source {
+            ModelSource::BuiltIn(kind) => {
+                if let Some(i) = r.inputs.first() {
+                    return Err(self.invalid(
+                        format!("{key}: inputs {:?}", i.input),
+                        format!("the built-in model {kind} has no measured inputs"),
+                    ));
+                }
+                let model =
+                    model::build(kind, options, &merged).map_err(|e| self.invalid(format!("{key}: constants"), e.to_string()))?;
+                (model, Vec::new())
+            }
+            ModelSource::Equations(definition) => {
+                let inputs = self.inputs(key, definition, &r)?;
+                let signals = inputs.iter().map(|i| i.signal.clone()).collect();
+                let model = definition.compile(&merged, signals).map_err(|e| self.invalid(format!("{key}: constants"), e.message))?;
+                (Box::new(model), inputs)
+            }
+        };
         let info = model.info();
 
         let mut x0 = info.default_x0();
@@ -692,7 +899,56 @@ impl Loader<'_> {
         for o in observables.iter_mut().filter(|o| o.values.is_empty()) {
             o.values = vec![f64::NAN; times.len()];
         }
-        Ok(Experiment { name: r.name, model, t0, x0, x0_own, times, data_file, time_column, observables })
+        Ok(Experiment { name: r.name, model, t0, x0, x0_own, times, data_file, time_column, observables, inputs })
+    }
+
+    /// The measured inputs of experiment `r`, one per model input, in the model's order.
+    fn inputs(&self, key: &str, definition: &Definition, r: &RawExperiment) -> Result<Vec<MeasuredInput>, ProblemError> {
+        let wanted = definition.inputs();
+        let mut found: Vec<Option<MeasuredInput>> = vec![None; wanted.len()];
+        for entry in &r.inputs {
+            let entry_key = format!("{key}: inputs {:?}", entry.input);
+            let Some(index) = wanted.iter().position(|(name, _)| name == &entry.input) else {
+                let names: Vec<&str> = wanted.iter().map(|(n, _)| n.as_str()).collect();
+                return Err(self.invalid(
+                    entry_key,
+                    format!("model {} has no input {:?} (inputs: {})", definition.text().name, entry.input, list(names.iter())),
+                ));
+            };
+            if found[index].is_some() {
+                return Err(self.invalid(entry_key, "is supplied twice"));
+            }
+            let column = entry.column.clone().unwrap_or_else(|| entry.input.clone());
+            let Some(data) = entry.data.as_ref().or(r.data.as_ref()) else {
+                return Err(self.invalid(entry_key, "needs `data`: the experiment has no data file of its own"));
+            };
+            let file = self.dir.join(data);
+            let shown = tidy(&file);
+            let bytes = std::fs::read(&file).map_err(|e| {
+                self.invalid(
+                    format!("{entry_key}: data {data:?}"),
+                    format!("cannot read {}: {}", shown.display(), error::one_line(&e.to_string())),
+                )
+            })?;
+            let time = entry.time.clone().or_else(|| r.time.clone()).unwrap_or_else(|| DEFAULT_TIME_COLUMN.to_string());
+            let needed_by = format!("input {:?} of experiment {:?} of {}", entry.input, r.name, self.path.display());
+            let mut table = data::parse_inputs(&shown, bytes, &time, &[column.as_str()], &needed_by)?;
+            let values = table.columns.pop().map(|c| c.values).unwrap_or_default();
+            let signal = Signal { interpolation: wanted[index].1, times: table.times, values };
+            found[index] = Some(MeasuredInput { input: entry.input.clone(), column, data_file: shown, signal });
+        }
+        wanted
+            .iter()
+            .zip(found)
+            .map(|((name, _), f)| {
+                f.ok_or_else(|| {
+                    self.invalid(
+                        key,
+                        format!("supplies no [[experiments.inputs]] entry for the model input {name:?} (every experiment must give each input)"),
+                    )
+                })
+            })
+            .collect()
     }
 
     /// An observable without its data (filled in once the file is read).

@@ -30,15 +30,100 @@ pub struct RawProblem {
     pub report: Option<RawReport>,
 }
 
+/// `[model]`: a built-in `kind` with its options and constant overrides, or a model written as
+/// equations, inline (the keys of [`RawEquations`]) or in a model `file`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawModel {
-    pub kind: String,
+    pub kind: Option<String>,
+    pub file: Option<String>,
     /// Strings or integers; anything else is rejected with the option's key.
     #[serde(default)]
     pub options: BTreeMap<String, toml::Value>,
+    /// Overrides (a built-in or a model file), or the definitions of an inline model: numbers,
+    /// or `{ value, unit, description }` tables for definitions.
     #[serde(default)]
-    pub constants: BTreeMap<String, f64>,
+    pub constants: Entries,
+    pub name: Option<String>,
+    pub description: Option<String>,
+    pub states: Option<Entries>,
+    pub parameters: Option<Entries>,
+    pub inputs: Option<Entries>,
+    pub variables: Option<Entries>,
+    pub equations: Option<Entries>,
+    pub outputs: Option<Entries>,
+    pub breakpoints: Option<Vec<String>>,
+}
+
+impl RawModel {
+    /// Whether any key of a model written as equations is present.
+    pub fn has_equations(&self) -> bool {
+        self.name.is_some()
+            || self.description.is_some()
+            || self.states.is_some()
+            || self.parameters.is_some()
+            || self.inputs.is_some()
+            || self.variables.is_some()
+            || self.equations.is_some()
+            || self.outputs.is_some()
+            || self.breakpoints.is_some()
+    }
+
+    /// The equation keys as a model file would hold them (inline definitions).
+    pub fn take_equations(&mut self) -> RawEquations {
+        RawEquations {
+            name: self.name.take(),
+            description: self.description.take(),
+            states: self.states.take().unwrap_or_default(),
+            parameters: self.parameters.take().unwrap_or_default(),
+            constants: std::mem::take(&mut self.constants),
+            inputs: self.inputs.take().unwrap_or_default(),
+            variables: self.variables.take().unwrap_or_default(),
+            equations: self.equations.take().unwrap_or_default(),
+            outputs: self.outputs.take().unwrap_or_default(),
+            breakpoints: self.breakpoints.take().unwrap_or_default(),
+        }
+    }
+}
+
+/// A model file (`[model] file = "../models/NAME.toml"`): the equation keys at the top level.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawEquations {
+    pub name: Option<String>,
+    pub description: Option<String>,
+    #[serde(default)]
+    pub states: Entries,
+    #[serde(default)]
+    pub parameters: Entries,
+    #[serde(default)]
+    pub constants: Entries,
+    #[serde(default)]
+    pub inputs: Entries,
+    #[serde(default)]
+    pub variables: Entries,
+    #[serde(default)]
+    pub equations: Entries,
+    #[serde(default)]
+    pub outputs: Entries,
+    #[serde(default)]
+    pub breakpoints: Vec<String>,
+}
+
+/// The entries of a TOML table in the order written: a model's states and equations keep the
+/// order of the file (a BTreeMap would sort them by name).
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct Entries(pub Vec<(String, toml::Value)>);
+
+impl<'de> Deserialize<'de> for Entries {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        // The keys' spans give the order; the map itself is sorted by name.
+        let map: BTreeMap<toml::Spanned<String>, toml::Value> = BTreeMap::deserialize(d)?;
+        let mut entries: Vec<(usize, String, toml::Value)> =
+            map.into_iter().map(|(k, v)| (k.span().start, k.into_inner(), v)).collect();
+        entries.sort_by_key(|e| e.0);
+        Ok(Entries(entries.into_iter().map(|(_, k, v)| (k, v)).collect()))
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -72,6 +157,18 @@ pub struct RawExperiment {
     pub constants: BTreeMap<String, f64>,
     #[serde(default)]
     pub observables: Vec<RawObservable>,
+    #[serde(default)]
+    pub inputs: Vec<RawInput>,
+}
+
+/// `[[experiments.inputs]]`: where a model's measured input comes from.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawInput {
+    pub input: String,
+    pub column: Option<String>,
+    pub data: Option<String>,
+    pub time: Option<String>,
 }
 
 /// `times = { start, stop, step }`: a uniform grid for experiments without data.
