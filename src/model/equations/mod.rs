@@ -20,6 +20,7 @@ pub mod tape;
 
 use std::cell::RefCell;
 use std::collections::{BTreeSet, HashMap};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
 use graph::{Graph, Kind, Names, NodeId};
@@ -318,6 +319,7 @@ impl Definition {
             sparsity,
             input_times,
             n_regs: graph.len(),
+            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
         })
     }
 }
@@ -428,30 +430,74 @@ pub struct EquationModel {
     /// Every input's sample times, sorted, once each: kinks (linear) or jumps (previous).
     input_times: Vec<f64>,
     n_regs: usize,
+    id: u64,
 }
 
 thread_local! {
     /// Register files of the equation models, reused across calls on a thread: values, and
-    /// tangents or adjoints. Grown to the largest model seen.
-    static REGISTERS: RefCell<(Vec<f64>, Vec<f64>)> = const { RefCell::new((Vec::new(), Vec::new())) };
+    /// tangents or adjoints, grown to the largest model seen; and which model's tape at which
+    /// time the values hold (see `Tape::values`).
+    static REGISTERS: RefCell<Registers> = const { RefCell::new(Registers { values: Vec::new(), derivatives: Vec::new(), holds: None }) };
 }
 
-/// Runs `f` with a value register file of `n` and a second one of `n2`, from the thread's
-/// scratch (fresh buffers if a call re-enters, which only a model calling a model would do).
-fn with_registers<R>(n: usize, n2: usize, f: impl FnOnce(&mut [f64], &mut [f64]) -> R) -> R {
-    REGISTERS.with(|cell| match cell.try_borrow_mut() {
-        Ok(mut bufs) => {
-            let (a, b) = &mut *bufs;
-            if a.len() < n {
-                a.resize(n, 0.0);
-            }
-            if b.len() < n2 {
-                b.resize(n2, 0.0);
-            }
-            f(&mut a[..n], &mut b[..n2])
+/// Each compiled model has its own number, so that registers filled by one are never taken for
+/// another's (an address could be reused by a later model).
+static NEXT_ID: AtomicU64 = AtomicU64::new(0);
+
+struct Registers {
+    values: Vec<f64>,
+    derivatives: Vec<f64>,
+    /// (model id, tape, bits of t) of the values, when they are a complete evaluation.
+    holds: Option<(u64, u8, u64)>,
+}
+
+/// The tapes of a model, numbered for `Registers::holds`.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Which {
+    Rhs = 0,
+    Outputs = 1,
+    Breakpoints = 2,
+}
+
+impl EquationModel {
+    fn tape(&self, which: Which) -> &Tape {
+        match which {
+            Which::Rhs => &self.rhs,
+            Which::Outputs => &self.outputs,
+            Which::Breakpoints => &self.breakpoints,
         }
-        Err(_) => f(&mut vec![0.0; n], &mut vec![0.0; n2]),
-    })
+    }
+
+    /// Runs `f` on the registers after evaluating tape `which` at (t, x, p), with a second
+    /// register file of `n2` (tangents or adjoints), from the thread's scratch (fresh buffers
+    /// if a call re-enters, which only a model calling a model would do).
+    fn evaluated<R>(&self, which: Which, t: f64, x: &[f64], p: &[f64], n2: usize, f: impl FnOnce(&Tape, &mut [f64], &mut [f64]) -> R) -> R {
+        let tape = self.tape(which);
+        let n = self.n_regs;
+        REGISTERS.with(|cell| match cell.try_borrow_mut() {
+            Ok(mut bufs) => {
+                let Registers { values, derivatives, holds } = &mut *bufs;
+                if values.len() < n {
+                    values.resize(n, 0.0);
+                }
+                if derivatives.len() < n2 {
+                    derivatives.resize(n2, 0.0);
+                }
+                let key = (self.id, which as u8, t.to_bits());
+                let same_time = *holds == Some(key);
+                // Cleared while evaluating: a panic in between must not leave a false claim.
+                *holds = None;
+                tape.values(&mut values[..n], t, x, p, &self.signals, same_time);
+                *holds = Some(key);
+                f(tape, &mut values[..n], &mut derivatives[..n2])
+            }
+            Err(_) => {
+                let (mut values, mut derivatives) = (vec![0.0; n], vec![0.0; n2]);
+                tape.values(&mut values, t, x, p, &self.signals, false);
+                f(tape, &mut values, &mut derivatives)
+            }
+        })
+    }
 }
 
 impl EquationModel {
@@ -460,10 +506,9 @@ impl EquationModel {
         (self.rhs.len(), self.outputs.len())
     }
 
-    fn jvp(&self, tape: &Tape, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], m: usize, f: &mut [f64], df: &mut [f64]) {
+    fn jvp(&self, which: Which, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], m: usize, f: &mut [f64], df: &mut [f64]) {
         let (n, np) = (x.len(), p.len());
-        with_registers(self.n_regs, self.n_regs * m, |regs, dt| {
-            tape.values(regs, t, x, p, &self.signals);
+        self.evaluated(which, t, x, p, self.n_regs * tape::LANES, |tape, regs, dt| {
             tape.root_values(regs, f);
             tape.tangents(regs, dt, m, |i, j| vx[j * n + i], |k, j| vp[j * np + k], df);
         })
@@ -476,14 +521,11 @@ impl Model for EquationModel {
     }
 
     fn rhs(&self, t: f64, x: &[f64], p: &[f64], dx: &mut [f64]) {
-        with_registers(self.n_regs, 0, |regs, _| {
-            self.rhs.values(regs, t, x, p, &self.signals);
-            self.rhs.root_values(regs, dx);
-        })
+        self.evaluated(Which::Rhs, t, x, p, 0, |tape, regs, _| tape.root_values(regs, dx))
     }
 
     fn rhs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
-        self.jvp(&self.rhs, t, x, p, vx, vp, 1, f, df)
+        self.jvp(Which::Rhs, t, x, p, vx, vp, 1, f, df)
     }
 
     fn rhs_jvp_many(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], f: &mut [f64], df: &mut [f64]) {
@@ -491,7 +533,7 @@ impl Model for EquationModel {
         if n == 0 {
             return;
         }
-        self.jvp(&self.rhs, t, x, p, vx, vp, vx.len() / n, f, df)
+        self.jvp(Which::Rhs, t, x, p, vx, vp, vx.len() / n, f, df)
     }
 
     fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
@@ -502,10 +544,10 @@ impl Model for EquationModel {
             Sparsity::Dense => (n, n, n),
             Sparsity::Banded { lower, upper } => ((lower + upper + 1).min(n), lower, upper),
         };
-        with_registers(self.n_regs, self.n_regs * colours + n * colours, |regs, rest| {
-            let (dt, out) = rest.split_at_mut(self.n_regs * colours);
-            self.rhs.values(regs, t, x, p, &self.signals);
-            self.rhs.tangents(regs, dt, colours, |i, j| if i % colours == j { 1.0 } else { 0.0 }, |_, _| 0.0, out);
+        let lanes = self.n_regs * tape::LANES;
+        self.evaluated(Which::Rhs, t, x, p, lanes + n * colours, |tape, regs, rest| {
+            let (dt, out) = rest.split_at_mut(lanes);
+            tape.tangents(regs, dt, colours, |i, j| if i % colours == j { 1.0 } else { 0.0 }, |_, _| 0.0, out);
             for j in 0..n {
                 let c = j % colours;
                 for i in j.saturating_sub(upper)..(j + lower + 1).min(n) {
@@ -517,10 +559,10 @@ impl Model for EquationModel {
 
     fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
         let (n, np) = (x.len(), p.len());
-        with_registers(self.n_regs, self.n_regs * np + n * np, |regs, rest| {
-            let (dt, out) = rest.split_at_mut(self.n_regs * np);
-            self.rhs.values(regs, t, x, p, &self.signals);
-            self.rhs.tangents(regs, dt, np, |_, _| 0.0, |k, j| if k == j { 1.0 } else { 0.0 }, out);
+        let lanes = self.n_regs * tape::LANES;
+        self.evaluated(Which::Rhs, t, x, p, lanes + n * np, |tape, regs, rest| {
+            let (dt, out) = rest.split_at_mut(lanes);
+            tape.tangents(regs, dt, np, |_, _| 0.0, |k, j| if k == j { 1.0 } else { 0.0 }, out);
             for k in 0..np {
                 for i in 0..n {
                     set(i, k, out[k * n + i]);
@@ -535,10 +577,7 @@ impl Model for EquationModel {
         if self.outputs.n_roots() == 0 {
             return;
         }
-        with_registers(self.n_regs, 0, |regs, _| {
-            self.outputs.values(regs, t, x, p, &self.signals);
-            self.outputs.root_values(regs, &mut y[n..]);
-        })
+        self.evaluated(Which::Outputs, t, x, p, 0, |tape, regs, _| tape.root_values(regs, &mut y[n..]))
     }
 
     fn outputs_jvp(&self, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], y: &mut [f64], dy: &mut [f64]) {
@@ -548,14 +587,11 @@ impl Model for EquationModel {
         if self.outputs.n_roots() == 0 {
             return;
         }
-        self.jvp(&self.outputs, t, x, p, vx, vp, 1, &mut y[n..], &mut dy[n..])
+        self.jvp(Which::Outputs, t, x, p, vx, vp, 1, &mut y[n..], &mut dy[n..])
     }
 
     fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
-        with_registers(self.n_regs, self.n_regs, |regs, adj| {
-            self.rhs.values(regs, t, x, p, &self.signals);
-            self.rhs.adjoints(regs, adj, lambda, gx, gp);
-        })
+        self.evaluated(Which::Rhs, t, x, p, self.n_regs, |tape, regs, adj| tape.adjoints(regs, adj, lambda, gx, gp))
     }
 
     fn outputs_vjp(&self, t: f64, x: &[f64], p: &[f64], mu: &[f64], gx: &mut [f64], gp: &mut [f64]) {
@@ -566,10 +602,7 @@ impl Model for EquationModel {
         if mu[n..].iter().all(|&m| m == 0.0) {
             return;
         }
-        with_registers(self.n_regs, self.n_regs, |regs, adj| {
-            self.outputs.values(regs, t, x, p, &self.signals);
-            self.outputs.adjoints(regs, adj, &mu[n..], gx, gp);
-        })
+        self.evaluated(Which::Outputs, t, x, p, self.n_regs, |tape, regs, adj| tape.adjoints(regs, adj, &mu[n..], gx, gp))
     }
 
     fn sparsity(&self) -> Sparsity {
@@ -580,10 +613,7 @@ impl Model for EquationModel {
         let mut out = self.input_times.clone();
         if self.breakpoints.n_roots() > 0 {
             let mut times = vec![0.0; self.breakpoints.n_roots()];
-            with_registers(self.n_regs, 0, |regs, _| {
-                self.breakpoints.values(regs, 0.0, &[], p, &self.signals);
-                self.breakpoints.root_values(regs, &mut times);
-            });
+            self.evaluated(Which::Breakpoints, 0.0, &[], p, 0, |tape, regs, _| tape.root_values(regs, &mut times));
             out.extend(times);
         }
         out

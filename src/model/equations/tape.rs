@@ -9,13 +9,21 @@ use super::derivatives::{partials, value, Op};
 use super::graph::{Graph, NodeId};
 use super::inputs::Signal;
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Load {
-    State(u32),
-    Param(u32),
-    Time,
-    Input(u32),
-    Const(f64),
+/// Tangents per register in the forward pass: directions are carried in groups of this many.
+pub const LANES: usize = 4;
+
+#[inline(always)]
+fn lane<const M: usize>(buf: &[f64], reg: u32) -> [f64; M] {
+    let start = reg as usize * M;
+    let mut out = [0.0; M];
+    out.copy_from_slice(&buf[start..start + M]);
+    out
+}
+
+#[inline(always)]
+fn set_lane<const M: usize>(buf: &mut [f64], reg: u32, value: [f64; M]) {
+    let start = reg as usize * M;
+    buf[start..start + M].copy_from_slice(&value);
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -26,20 +34,45 @@ struct Instr {
     imm: u64,
 }
 
-/// An instruction whose value depends on the states or parameters, with the arguments that do
-/// (bit k for argument k): only those carry a tangent or receive an adjoint.
+/// How an instruction that depends on the states or parameters forms its tangent from its
+/// arguments' tangents (and, read backwards, passes its adjoint on). The common arithmetic has
+/// its own rule, so the derivative passes do no dispatch on the operation and no multiplication
+/// by one; everything else goes through the local partials of `derivatives`.
 #[derive(Debug, Clone, Copy)]
-struct Active {
-    instr: u32,
-    mask: u8,
+enum Rule {
+    /// d = da
+    Copy(u32),
+    /// d = -da
+    Negate(u32),
+    /// d = da + db
+    Sum(u32, u32),
+    /// d = da - db
+    Difference(u32, u32),
+    /// d = value(c) da
+    Scale(u32, u32),
+    /// d = value(b) da + value(a) db
+    Product(u32, u32),
+    /// d = da / value(b)
+    DivideBy(u32, u32),
+    /// The partials of instruction `instr`, over the arguments in `mask` (bit k: argument k).
+    General { instr: u32, mask: u8 },
 }
 
 #[derive(Debug, Clone)]
 pub struct Tape {
-    loads: Vec<(u32, Load)>,
+    constants: Vec<(u32, f64)>,
+    /// Registers of the time, and (register, input) of the measured inputs.
+    times: Vec<u32>,
+    inputs: Vec<(u32, u32)>,
+    /// Instructions that depend on neither the states nor the parameters: constant for a
+    /// given t, so a caller may skip them when it evaluates the same tape at the same t again.
+    time_code: Vec<Instr>,
+    /// The instructions that depend on the states or parameters.
     code: Vec<Instr>,
     roots: Vec<u32>,
-    active: Vec<Active>,
+    /// (destination register, rule) of every instruction that depends on the states or
+    /// parameters, in order: only those carry a tangent or receive an adjoint.
+    rules: Vec<(u32, Rule)>,
     root_active: Vec<bool>,
     /// (register, index) of the states and parameters the roots use.
     states: Vec<(u32, u32)>,
@@ -67,11 +100,15 @@ impl Tape {
             }
         }
         let mut active = vec![false; n];
+        let mut varies = vec![false; n];
         let mut tape = Tape {
-            loads: Vec::new(),
+            constants: Vec::new(),
+            times: Vec::new(),
+            inputs: Vec::new(),
+            time_code: Vec::new(),
             code: Vec::new(),
             roots: roots.to_vec(),
-            active: Vec::new(),
+            rules: Vec::new(),
             root_active: Vec::new(),
             states: Vec::new(),
             params: Vec::new(),
@@ -81,27 +118,33 @@ impl Tape {
         for id in (0..n).filter(|&i| needed[i]) {
             let node = graph.nodes[id];
             let reg = id as u32;
-            let load = match node.op {
-                Op::Const => Some(Load::Const(f64::from_bits(node.imm))),
-                Op::State => Some(Load::State(node.imm as u32)),
-                Op::Param => Some(Load::Param(node.imm as u32)),
-                Op::Time => Some(Load::Time),
-                Op::Input => Some(Load::Input(node.imm as u32)),
-                _ => None,
-            };
-            if let Some(load) = load {
-                tape.loads.push((reg, load));
-                match load {
-                    Load::State(i) => tape.states.push((reg, i)),
-                    Load::Param(k) => tape.params.push((reg, k)),
-                    _ => continue,
+            match node.op {
+                Op::Const => tape.constants.push((reg, f64::from_bits(node.imm))),
+                Op::Time => tape.times.push(reg),
+                Op::Input => tape.inputs.push((reg, node.imm as u32)),
+                Op::State | Op::Param => {
+                    if node.op == Op::State {
+                        tape.states.push((reg, node.imm as u32));
+                    } else {
+                        tape.params.push((reg, node.imm as u32));
+                    }
+                    active[id] = true;
+                    varies[id] = true;
+                    tape.active_regs.push(reg);
                 }
-                active[id] = true;
-                tape.active_regs.push(reg);
+                _ => {}
+            }
+            if node.op.is_leaf() {
                 continue;
             }
+            let ins = Instr { op: node.op, dst: reg, args: node.args, imm: node.imm };
+            if !node.args[..node.op.arity()].iter().any(|&a| varies[a as usize]) {
+                tape.time_code.push(ins);
+                continue;
+            }
+            varies[id] = true;
             let instr = tape.code.len() as u32;
-            tape.code.push(Instr { op: node.op, dst: reg, args: node.args, imm: node.imm });
+            tape.code.push(ins);
             if !node.op.differentiable() {
                 continue;
             }
@@ -114,7 +157,21 @@ impl Tape {
             }
             if mask != 0 {
                 active[id] = true;
-                tape.active.push(Active { instr, mask });
+                let [a, b, _] = node.args;
+                let rule = match (node.op, mask) {
+                    (Op::Add, 3) => Rule::Sum(a, b),
+                    (Op::Add, 1) | (Op::Sub, 1) => Rule::Copy(a),
+                    (Op::Add, 2) => Rule::Copy(b),
+                    (Op::Sub, 3) => Rule::Difference(a, b),
+                    (Op::Sub, 2) => Rule::Negate(b),
+                    (Op::Neg, _) => Rule::Negate(a),
+                    (Op::Mul, 3) => Rule::Product(a, b),
+                    (Op::Mul, 1) => Rule::Scale(a, b),
+                    (Op::Mul, 2) => Rule::Scale(b, a),
+                    (Op::Div, 1) => Rule::DivideBy(a, b),
+                    _ => Rule::General { instr, mask },
+                };
+                tape.rules.push((reg, rule));
                 tape.active_regs.push(reg);
             }
         }
@@ -131,22 +188,32 @@ impl Tape {
         self.roots.len()
     }
 
-    /// Fills the registers: the leaves, then every instruction.
+    /// Fills the registers: the leaves, then every instruction. With `same_time`, the caller
+    /// vouches that the registers hold this tape's values at this t already (for other states
+    /// or parameters), and the part that depends on t alone is not computed again: the
+    /// integrators evaluate f at one time for several states (Newton iterations, the
+    /// sensitivities after them), and a supply voltage's cos and exp are then paid once.
     #[inline]
-    pub fn values(&self, regs: &mut [f64], t: f64, x: &[f64], p: &[f64], inputs: &[Signal]) {
-        for &(reg, load) in &self.loads {
-            regs[reg as usize] = match load {
-                Load::State(i) => x[i as usize],
-                Load::Param(k) => p[k as usize],
-                Load::Time => t,
-                Load::Input(i) => inputs[i as usize].at(t),
-                Load::Const(v) => v,
-            };
+    pub fn values(&self, regs: &mut [f64], t: f64, x: &[f64], p: &[f64], inputs: &[Signal], same_time: bool) {
+        if !same_time {
+            for &(reg, v) in &self.constants {
+                regs[reg as usize] = v;
+            }
+            for &reg in &self.times {
+                regs[reg as usize] = t;
+            }
+            for &(reg, i) in &self.inputs {
+                regs[reg as usize] = inputs[i as usize].at(t);
+            }
+            run(&self.time_code, regs);
         }
-        for ins in &self.code {
-            let [a, b, c] = ins.args;
-            regs[ins.dst as usize] = value(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], ins.imm);
+        for &(reg, i) in &self.states {
+            regs[reg as usize] = x[i as usize];
         }
+        for &(reg, k) in &self.params {
+            regs[reg as usize] = p[k as usize];
+        }
+        run(&self.code, regs);
     }
 
     /// The roots' values after [`Tape::values`].
@@ -159,7 +226,9 @@ impl Tape {
 
     /// Forward mode after [`Tape::values`]: the roots' derivatives along m directions, the
     /// direction j seeding state i with `seed_x(i, j)` and parameter k with `seed_p(k, j)`.
-    /// `dt` holds m tangents per register; `out` gets m blocks of n_roots.
+    /// `dt` holds [`LANES`] tangents per register; `out` gets m blocks of n_roots. Directions
+    /// go through in groups of up to four, so that the inner loops have a length fixed at
+    /// compile time.
     #[inline]
     pub fn tangents(
         &self,
@@ -170,48 +239,86 @@ impl Tape {
         seed_p: impl Fn(usize, usize) -> f64,
         out: &mut [f64],
     ) {
-        for &(reg, i) in &self.states {
-            let lane = &mut dt[reg as usize * m..(reg as usize + 1) * m];
-            for (j, d) in lane.iter_mut().enumerate() {
-                *d = seed_x(i as usize, j);
+        match m {
+            0 => {}
+            1 => self.tangent_group::<1>(regs, dt, 0, m, &seed_x, &seed_p, out),
+            2 => self.tangent_group::<2>(regs, dt, 0, m, &seed_x, &seed_p, out),
+            _ => {
+                for j0 in (0..m).step_by(LANES) {
+                    self.tangent_group::<LANES>(regs, dt, j0, m, &seed_x, &seed_p, out);
+                }
             }
+        }
+    }
+
+    /// Directions j0 .. j0 + M (those below m) in one pass.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn tangent_group<const M: usize>(
+        &self,
+        regs: &[f64],
+        dt: &mut [f64],
+        j0: usize,
+        m: usize,
+        seed_x: &impl Fn(usize, usize) -> f64,
+        seed_p: &impl Fn(usize, usize) -> f64,
+        out: &mut [f64],
+    ) {
+        let seed = |f: &dyn Fn(usize) -> f64| -> [f64; M] { std::array::from_fn(|j| if j0 + j < m { f(j0 + j) } else { 0.0 }) };
+        for &(reg, i) in &self.states {
+            set_lane(dt, reg, seed(&|j| seed_x(i as usize, j)));
         }
         for &(reg, k) in &self.params {
-            let lane = &mut dt[reg as usize * m..(reg as usize + 1) * m];
-            for (j, d) in lane.iter_mut().enumerate() {
-                *d = seed_p(k as usize, j);
-            }
+            set_lane(dt, reg, seed(&|j| seed_p(k as usize, j)));
         }
-        for act in &self.active {
-            let ins = self.code[act.instr as usize];
-            let [a, b, c] = ins.args;
-            let d = partials(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], regs[ins.dst as usize], ins.imm);
-            // Arguments precede the result, so they lie in the lower part of the split.
-            let (before, after) = dt.split_at_mut(ins.dst as usize * m);
-            let lane = &mut after[..m];
-            let mut first = true;
-            for k in 0..3 {
-                if act.mask & (1 << k) == 0 {
-                    continue;
+        for &(dst, rule) in &self.rules {
+            let d: [f64; M] = match rule {
+                Rule::Copy(a) => lane(dt, a),
+                Rule::Negate(a) => lane(dt, a).map(|v| -v),
+                Rule::Sum(a, b) => {
+                    let (x, y) = (lane::<M>(dt, a), lane::<M>(dt, b));
+                    std::array::from_fn(|j| x[j] + y[j])
                 }
-                let src = &before[ins.args[k] as usize * m..(ins.args[k] as usize + 1) * m];
-                let dk = d[k];
-                if first {
-                    for (l, s) in lane.iter_mut().zip(src) {
-                        *l = dk * s;
-                    }
-                    first = false;
-                } else {
-                    for (l, s) in lane.iter_mut().zip(src) {
-                        *l += dk * s;
-                    }
+                Rule::Difference(a, b) => {
+                    let (x, y) = (lane::<M>(dt, a), lane::<M>(dt, b));
+                    std::array::from_fn(|j| x[j] - y[j])
                 }
-            }
+                Rule::Scale(a, c) => {
+                    let s = regs[c as usize];
+                    lane(dt, a).map(|v| s * v)
+                }
+                Rule::Product(a, b) => {
+                    let (va, vb) = (regs[a as usize], regs[b as usize]);
+                    let (x, y) = (lane::<M>(dt, a), lane::<M>(dt, b));
+                    std::array::from_fn(|j| vb * x[j] + va * y[j])
+                }
+                Rule::DivideBy(a, b) => {
+                    let s = 1.0 / regs[b as usize];
+                    lane(dt, a).map(|v| s * v)
+                }
+                Rule::General { instr, mask } => {
+                    let ins = self.code[instr as usize];
+                    let [a, b, c] = ins.args;
+                    let p = partials(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], regs[dst as usize], ins.imm);
+                    let mut d = [0.0; M];
+                    for k in 0..3 {
+                        if mask & (1 << k) != 0 {
+                            let x = lane::<M>(dt, ins.args[k]);
+                            for j in 0..M {
+                                d[j] += p[k] * x[j];
+                            }
+                        }
+                    }
+                    d
+                }
+            };
+            set_lane(dt, dst, d);
         }
         let nr = self.roots.len();
         for (i, (&r, &act)) in self.roots.iter().zip(&self.root_active).enumerate() {
-            for j in 0..m {
-                out[j * nr + i] = if act { dt[r as usize * m + j] } else { 0.0 };
+            let d: [f64; M] = if act { lane(dt, r) } else { [0.0; M] };
+            for (j, v) in d.iter().enumerate().take(m.saturating_sub(j0)) {
+                out[(j0 + j) * nr + i] = *v;
             }
         }
     }
@@ -228,17 +335,37 @@ impl Tape {
                 adj[r as usize] += wi;
             }
         }
-        for act in self.active.iter().rev() {
-            let ins = self.code[act.instr as usize];
-            let g = adj[ins.dst as usize];
+        for &(dst, rule) in self.rules.iter().rev() {
+            let g = adj[dst as usize];
             if g == 0.0 {
                 continue;
             }
-            let [a, b, c] = ins.args;
-            let d = partials(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], regs[ins.dst as usize], ins.imm);
-            for k in 0..3 {
-                if act.mask & (1 << k) != 0 {
-                    adj[ins.args[k] as usize] += d[k] * g;
+            match rule {
+                Rule::Copy(a) => adj[a as usize] += g,
+                Rule::Negate(a) => adj[a as usize] -= g,
+                Rule::Sum(a, b) => {
+                    adj[a as usize] += g;
+                    adj[b as usize] += g;
+                }
+                Rule::Difference(a, b) => {
+                    adj[a as usize] += g;
+                    adj[b as usize] -= g;
+                }
+                Rule::Scale(a, c) => adj[a as usize] += regs[c as usize] * g,
+                Rule::Product(a, b) => {
+                    adj[a as usize] += regs[b as usize] * g;
+                    adj[b as usize] += regs[a as usize] * g;
+                }
+                Rule::DivideBy(a, b) => adj[a as usize] += g / regs[b as usize],
+                Rule::General { instr, mask } => {
+                    let ins = self.code[instr as usize];
+                    let [a, b, c] = ins.args;
+                    let d = partials(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], regs[dst as usize], ins.imm);
+                    for k in 0..3 {
+                        if mask & (1 << k) != 0 {
+                            adj[ins.args[k] as usize] += d[k] * g;
+                        }
+                    }
                 }
             }
         }
@@ -258,14 +385,19 @@ impl Tape {
         for &(reg, i) in &self.states {
             sets[reg as usize * words + i as usize / 64] |= 1 << (i % 64);
         }
-        for act in &self.active {
-            let ins = self.code[act.instr as usize];
-            for k in 0..3 {
-                if act.mask & (1 << k) != 0 {
-                    let (src, dst) = (ins.args[k] as usize * words, ins.dst as usize * words);
-                    for w in 0..words {
-                        sets[dst + w] |= sets[src + w];
-                    }
+        for &(dst, rule) in &self.rules {
+            let sources = match rule {
+                Rule::Copy(a) | Rule::Negate(a) | Rule::Scale(a, _) | Rule::DivideBy(a, _) => [Some(a), None, None],
+                Rule::Sum(a, b) | Rule::Difference(a, b) | Rule::Product(a, b) => [Some(a), Some(b), None],
+                Rule::General { instr, mask } => {
+                    let args = self.code[instr as usize].args;
+                    std::array::from_fn(|k| (mask & (1 << k) != 0).then_some(args[k]))
+                }
+            };
+            for src in sources.into_iter().flatten() {
+                let (src, dst) = (src as usize * words, dst as usize * words);
+                for w in 0..words {
+                    sets[dst + w] |= sets[src + w];
                 }
             }
         }
@@ -284,6 +416,34 @@ impl Tape {
 
     /// Number of instructions (leaves excluded), for the record of a model's size.
     pub fn len(&self) -> usize {
-        self.code.len()
+        self.code.len() + self.time_code.len()
+    }
+}
+
+/// Executes instructions over the register file; the commonest operations are spelt out so
+/// that they read only the registers they use.
+#[inline(always)]
+fn run(code: &[Instr], regs: &mut [f64]) {
+    for ins in code {
+        let [a, b, c] = ins.args;
+        // Every register of an instruction is below its destination (arguments precede
+        // results in the graph), so one check of the destination covers all four accesses.
+        let dst = ins.dst as usize;
+        assert!(dst < regs.len());
+        let r = |k: u32| {
+            debug_assert!((k as usize) < dst || (k == 0 && dst == 0));
+            // SAFETY: k <= dst < regs.len() (arguments precede their node; an unused argument
+            // is 0), checked by the assert above.
+            unsafe { *regs.get_unchecked(k as usize) }
+        };
+        let v = match ins.op {
+            Op::Add => r(a) + r(b),
+            Op::Sub => r(a) - r(b),
+            Op::Mul => r(a) * r(b),
+            Op::Div => r(a) / r(b),
+            Op::Neg => -r(a),
+            op => value(op, r(a), r(b), r(c), ins.imm),
+        };
+        regs[dst] = v;
     }
 }
