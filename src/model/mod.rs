@@ -234,6 +234,15 @@ pub trait Model: Send + Sync {
     fn breakpoints(&self, _p: &[f64]) -> Vec<f64> {
         Vec::new()
     }
+
+    /// Whether f may jump at a breakpoint (a held input), not only have a kink there. The
+    /// integrators then evaluate the stages at the end of a step that ends on a breakpoint at
+    /// the float just before it, so that the step sees the values before the jump and the next
+    /// step, which starts there, those after it: u(t_k) = u_k (right-continuity) with no step
+    /// straddling the jump. False keeps every stage time exact.
+    fn breakpoints_are_jumps(&self) -> bool {
+        false
+    }
 }
 
 /// A built-in model written once over dual numbers. `rhs` and `outputs` are called with

@@ -105,6 +105,7 @@ pub fn integrate(
     let n = sys.n;
     let (rtol, atol) = (options.rtol, options.atol);
     let weights = dense_weights();
+    let jumps = sys.model.breakpoints_are_jumps();
     // Work arrays, allocated once.
     let mut k = vec![0.0; STAGES * len];
     let mut stage = vec![0.0; len];
@@ -152,6 +153,8 @@ pub fn integrate(
                     }
                 }
                 let ti = if i == STAGES - 1 { t_new } else { t + C[i] * h };
+                // A jump at the segment's end belongs to the next segment (Model::breakpoints_are_jumps).
+                let ti = if last && jumps { ti.min(t_end.next_down()) } else { ti };
                 if !sys.derivative(ti, &stage, &mut k[i * len..(i + 1) * len]) {
                     finite = false;
                     break;

@@ -175,6 +175,9 @@ pub struct Stepper {
     /// The last quintic Hermite inverse and its step ratio r: while M is reused, h and hence r
     /// repeat from step to step.
     quintic: Option<([[f64; 4]; 4], f64)>,
+    /// No stage is evaluated after this time: just below a segment's end when the model's f
+    /// jumps there (Model::breakpoints_are_jumps), else infinite.
+    pub stage_limit: f64,
 }
 
 /// Sum of `(v_i w_i)^2`.
@@ -213,6 +216,7 @@ impl Stepper {
             g: vec![0.0; n * m],
             delta_sens: vec![0.0; n * m],
             eta_old: 1.0,
+            stage_limit: f64::INFINITY,
             theta_max: 0.0,
             quintic: None,
         }
@@ -326,6 +330,8 @@ impl Stepper {
         self.eta_old = self.eta_old.max(f64::EPSILON).powf(0.8);
         for i in 1..STAGES {
             let ti = if i == STAGES - 1 { t_new } else { t + self.tab.c[i] * h };
+            // A jump at the segment's end belongs to the next segment (Model::breakpoints_are_jumps).
+            let ti = ti.min(self.stage_limit);
             // base_i = y + h sum_{j<i} a_ij K_j, for the states and every direction (the j = 0
             // term written with y, saving a copy).
             let a0 = h * self.tab.a[i][0];
@@ -557,6 +563,7 @@ pub fn integrate(
     let len = sys.len();
     let mut st = Stepper::new(sys.n, sys.m, sys.model.sparsity(), options);
     let gamma = st.tab.gamma;
+    let jumps = sys.model.breakpoints_are_jumps();
     let mut probe = vec![0.0; len];
     let mut f_new = vec![0.0; len];
     let mut scratch = vec![0.0; len];
@@ -626,6 +633,7 @@ pub fn integrate(
                 factored_for = Some(h);
             }
 
+            st.stage_limit = if last && jumps { t_end.next_down() } else { f64::INFINITY };
             let outcome = st.attempt(sys, t, t_new, h, y);
             let err_norm = match outcome {
                 Attempt::Done => st.error_norm(y),

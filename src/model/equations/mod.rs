@@ -320,6 +320,7 @@ impl Definition {
             input_times,
             n_regs: graph.len(),
             id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
+            jumps: !self.breakpoints.is_empty() || self.text.inputs.iter().any(|(_, i)| *i == Interpolation::Previous),
         })
     }
 }
@@ -431,6 +432,8 @@ pub struct EquationModel {
     input_times: Vec<f64>,
     n_regs: usize,
     id: u64,
+    /// Whether f may jump at a breakpoint: a `previous` input, or breakpoints in the text.
+    jumps: bool,
 }
 
 thread_local! {
@@ -607,6 +610,12 @@ impl Model for EquationModel {
 
     fn sparsity(&self) -> Sparsity {
         self.sparsity
+    }
+
+    fn breakpoints_are_jumps(&self) -> bool {
+        // A held input jumps at its samples; a breakpoint of the text may mark a jump (an `if`
+        // on t). Treating a kink as a possible jump costs nothing but a float's width.
+        self.jumps
     }
 
     fn breakpoints(&self, p: &[f64]) -> Vec<f64> {
