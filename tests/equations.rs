@@ -4,6 +4,8 @@
 //! every shipped equation model agrees with central differences and with the transposes; and
 //! each kind of faulty model text is one line naming the file, the key and the column.
 
+#[allow(dead_code)] // the checks this file does not use serve tests/cli.rs
+mod cli_support;
 mod common;
 
 use std::path::Path;
@@ -352,4 +354,30 @@ fn a_model_with_inputs_loads_and_names_its_inputs() {
     assert_eq!(e.inputs[0].signal.values, vec![1.0, 0.5, 0.2]);
     assert_eq!(problem.info.output_names(), ["x", "v"]);
     assert!(Path::new(&e.inputs[0].data_file).ends_with("x.csv"));
+}
+
+// ---- through the binary ----
+
+#[test]
+fn the_binary_rejects_a_faulty_model_with_one_line_and_exit_1() {
+    let scratch = Scratch::new("eq-cli");
+    scratch.write("x.csv", "t,x\n0,1\n1,0.5\n2,0.2\n");
+    scratch.write("p.toml", &MODEL.replace("\"-k*x - drag + 0*g\"", "\"-k*x - kk\""));
+    for command in ["fit", "simulate"] {
+        let run = cli_support::ident(&scratch.0, &[command, "p.toml"]);
+        cli_support::assert_failure(&run, &["p.toml", "[model.equations] v", "column 8", "unknown name 'kk'"]);
+    }
+}
+
+#[test]
+fn ident_models_describes_a_model_file() {
+    let run = cli_support::ident(&root(), &["models", "models/mass_spring.toml"]);
+    cli_support::assert_success(&run);
+    for line in ["mass_spring: cart on a spring", "  k            2 ", "F            linear", "dv/dt        = (F - k*x - drag) / m", "energy"] {
+        assert!(run.stdout.contains(line), "{line:?} missing:\n{}", run.stdout);
+    }
+    let scratch = Scratch::new("eq-models");
+    scratch.write("m.toml", "[states]\nx = 1\n[equations]\nx = \"-y\"\n");
+    let run = cli_support::ident(&scratch.0, &["models", "m.toml"]);
+    cli_support::assert_failure(&run, &["m.toml", "[equations] x", "column 2", "unknown name 'y'"]);
 }

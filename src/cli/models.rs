@@ -4,11 +4,15 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 
+use std::path::Path;
+
+use crate::model::equations::Definition;
 use crate::model::{self, ModelInfo, OptionKind, Quantity};
+use crate::problem;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// A model kind to describe
+    /// A model kind to describe, or a model file (NAME.toml) written as equations
     name: Option<String>,
 }
 
@@ -20,9 +24,46 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 println!("{kind:<16} {}", info.title);
             }
         }
+        Some(name) if name.ends_with(".toml") || Path::new(&name).is_file() => {
+            let path = Path::new(&name);
+            let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+            let definition = problem::load_model_file(path, &stem)?;
+            print!("{}", describe(&definition.info()));
+            print!("{}", written(&definition));
+        }
         Some(name) => print!("{}", describe(&model::describe(&name)?)),
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The inputs, variables, equations and breakpoints of a model file, after what `describe`
+/// prints of every model.
+fn written(definition: &Definition) -> String {
+    let text = definition.text();
+    let mut s = String::new();
+    if !text.inputs.is_empty() {
+        s.push_str("\ninputs (read from each experiment's data):\n");
+        for (name, interpolation) in &text.inputs {
+            s.push_str(&format!("  {name:<12} {}\n", interpolation.name()));
+        }
+    }
+    let block = |s: &mut String, heading: &str, rows: &[(String, String)]| {
+        if rows.is_empty() {
+            return;
+        }
+        s.push_str(&format!("\n{heading}:\n"));
+        for (name, expr) in rows {
+            s.push_str(&format!("  {name:<12} = {expr}\n"));
+        }
+    };
+    block(&mut s, "variables", &text.variables);
+    let derivatives: Vec<(String, String)> = text.equations.iter().map(|(x, e)| (format!("d{x}/dt"), e.clone())).collect();
+    block(&mut s, "equations", &derivatives);
+    block(&mut s, "output expressions", &text.outputs);
+    if !text.breakpoints.is_empty() {
+        s.push_str(&format!("\nbreakpoints: {}\n", text.breakpoints.join(", ")));
+    }
+    s
 }
 
 fn describe(info: &ModelInfo) -> String {

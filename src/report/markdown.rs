@@ -16,6 +16,7 @@ const STRONG_CORRELATION: f64 = 0.95;
 pub fn render(s: &FitSummary, plots: &Plots) -> Result<String, ReportError> {
     let mut out = String::new();
     summary(&mut out, s)?;
+    equations(&mut out, s, plots)?;
     stiffness(&mut out, s)?;
     estimates(&mut out, s)?;
     constraints(&mut out, s)?;
@@ -152,6 +153,40 @@ fn summary(out: &mut String, s: &FitSummary) -> fmt::Result {
     let skipped: usize = s.experiments.iter().map(|e| e.skipped).sum();
     if skipped > 0 {
         writeln!(out, "{skipped} empty or NaN data cell(s) were skipped by the fit.\n")?;
+    }
+    Ok(())
+}
+
+/// The equations as written and a plot of every measured input, for a model written as text.
+fn equations(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Result {
+    let Some(eq) = &s.equations else { return Ok(()) };
+    writeln!(out, "## Model equations\n")?;
+    let place = if eq.file.is_empty() { "in the problem file".to_string() } else { format!("in {}", code(&eq.file)) };
+    let description = if eq.description.is_empty() { String::new() } else { format!(": {}", cell(&eq.description)) };
+    writeln!(out, "The model is written as equations {place}{description}. Its derivatives are exact, derived by `ident` from the text.\n")?;
+    writeln!(out, "```toml\n{}```\n", eq.text.replace("```", "'''"))?;
+    if eq.inputs.is_empty() {
+        return Ok(());
+    }
+    writeln!(out, "### Measured inputs\n")?;
+    let rows: Vec<Vec<String>> = eq
+        .inputs
+        .iter()
+        .map(|i| {
+            vec![
+                code(&i.experiment),
+                code(&i.input),
+                i.interpolation.clone(),
+                format!("{} of {}", code(&i.column), code(&i.data_file)),
+                i.times.len().to_string(),
+            ]
+        })
+        .collect();
+    table(out, &["experiment", "input", "between samples", "from", "samples"], &rows)?;
+    for (index, i) in eq.inputs.iter().enumerate() {
+        if let Some(file) = plots.file(&Kind::Input { index }) {
+            image(out, &format!("{}: input {}", i.experiment, i.input), file)?;
+        }
     }
     Ok(())
 }

@@ -86,6 +86,32 @@ pub struct FitSummary {
     pub counters: Counters,
     /// "forward" | "adjoint" | "fd".
     pub gradient: String,
+    /// The model's text and measured inputs, when it is written as equations.
+    pub equations: Option<EquationsRow>,
+}
+
+/// A model written as equations (SPEC.md: "a fit report of such a model prints its equations").
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct EquationsRow {
+    /// The model file, or empty when the equations stand in the problem file.
+    pub file: String,
+    pub description: String,
+    /// The model as a model file would hold it.
+    pub text: String,
+    pub inputs: Vec<InputRow>,
+}
+
+/// One measured input of one experiment, with its samples.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct InputRow {
+    pub experiment: String,
+    pub input: String,
+    /// "linear" | "previous".
+    pub interpolation: String,
+    pub column: String,
+    pub data_file: String,
+    pub times: Vec<f64>,
+    pub values: Vec<f64>,
 }
 
 /// An estimated parameter (a model parameter, an initial state "x0.<state>" or a noise level
@@ -530,6 +556,7 @@ pub(crate) mod tests {
                 warm_up: Some(WarmUpCounters { rtol: 1e-5, atol: 1e-7, lm_iterations: 15, residual_evals: 40, jacobian_evals: 16, steps: 900 }),
             },
             gradient: "forward".into(),
+            equations: None,
         }
     }
 

@@ -30,6 +30,8 @@ pub enum Kind {
     Residuals { experiment: usize, observable: usize },
     Histogram { output: String },
     Waterfall,
+    /// A measured input; the index is into `FitSummary::equations`' inputs.
+    Input { index: usize },
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -80,6 +82,12 @@ pub fn plan(s: &FitSummary) -> Plots {
         if !pooled_residuals(s, &output).is_empty() {
             let file = names.unique(&format!("histogram_{}", safe(&output)));
             items.push(Plot { file, kind: Kind::Histogram { output } });
+        }
+    }
+    if let Some(eq) = &s.equations {
+        for (index, input) in eq.inputs.iter().enumerate() {
+            let file = names.unique(&format!("input_{}_{}", safe(&input.experiment), safe(&input.input)));
+            items.push(Plot { file, kind: Kind::Input { index } });
         }
     }
     Plots { items }
@@ -145,6 +153,7 @@ pub fn render(s: &FitSummary, plot: &Plot) -> Result<String, ReportError> {
         Kind::Residuals { experiment, observable } => residuals(s, *experiment, *observable),
         Kind::Histogram { output } => histogram(s, output),
         Kind::Waterfall => waterfall(s),
+        Kind::Input { index } => input(s, *index),
     };
     drawn.map_err(|message| ReportError::Plot { file: plot.file.clone(), message })
 }
@@ -279,6 +288,43 @@ fn fit(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
             .map_err(message)?
             .label("fitted model")
             .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(2)));
+        legend(&mut chart, corner)
+    })
+}
+
+/// A measured input as the model reads it: its samples as points, joined by straight lines
+/// (`linear`) or by steps that hold each value until the next sample (`previous`).
+fn input(s: &FitSummary, index: usize) -> Result<String, String> {
+    let row = s.equations.as_ref().and_then(|e| e.inputs.get(index)).ok_or("no such input")?;
+    let points = finite_points(&row.times, &row.values);
+    let path: Vec<(f64, f64)> = if row.interpolation == "previous" {
+        let mut path = Vec::with_capacity(2 * points.len());
+        for (k, &(t, u)) in points.iter().enumerate() {
+            path.push((t, u));
+            if let Some(&(next, _)) = points.get(k + 1) {
+                path.push((next, u));
+            }
+        }
+        path
+    } else {
+        points.clone()
+    };
+    let (x0, x1) = span(row.times.iter().copied());
+    let (y0, y1) = span(points.iter().map(|p| p.1));
+    let corner = quiet_corner(&path, (x0, x1), (y0, y1));
+    let title = format!("{}: input {} ({})", row.experiment, row.input, row.interpolation);
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, y0..y1), (&with_unit("t", &s.time_unit), &row.input), (4, 4))?;
+        chart
+            .draw_series(LineSeries::new(path.iter().copied(), GREEN_.stroke_width(2)))
+            .map_err(message)?
+            .label(format!("as the model reads it ({})", row.interpolation))
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREEN_.stroke_width(2)));
+        chart
+            .draw_series(points.iter().map(|&p| Circle::new(p, 3, BLUE_.filled())))
+            .map_err(message)?
+            .label(format!("samples ({})", row.column))
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
         legend(&mut chart, corner)
     })
 }

@@ -1,11 +1,12 @@
 //! From a finished fit to the plain [`FitSummary`] the writers read.
 
 use crate::fit::FitRun;
+use crate::model::equations::ModelText;
 use crate::model::Quantity;
 use crate::problem::{self, Problem, Sigma, Target};
 
 use super::{
-    ConstraintRow, Counters, WarmUpCounters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
+    ConstraintRow, Counters, EquationsRow, InputRow, WarmUpCounters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
     ObservableFit, ParameterRow, Scale, StiffnessRow,
 };
 
@@ -222,7 +223,81 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
             }),
         },
         gradient: run.gradient.name().to_string(),
+        equations: equations(problem),
     }
+}
+
+/// The text and inputs of a model written as equations.
+fn equations(problem: &Problem) -> Option<EquationsRow> {
+    let definition = problem.definition.as_ref()?;
+    let inputs = problem
+        .experiments
+        .iter()
+        .flat_map(|e| {
+            e.inputs.iter().map(|i| InputRow {
+                experiment: e.name.clone(),
+                input: i.input.clone(),
+                interpolation: i.signal.interpolation.name().to_string(),
+                column: i.column.clone(),
+                data_file: i.data_file.display().to_string(),
+                times: i.signal.times.clone(),
+                values: i.signal.values.clone(),
+            })
+        })
+        .collect();
+    Some(EquationsRow {
+        file: problem.model_file.as_ref().map(|f| f.display().to_string()).unwrap_or_default(),
+        description: definition.text().description.clone(),
+        text: written(definition.text()),
+        inputs,
+    })
+}
+
+/// A model text in the form of a model file: the tables in SPEC.md's order, quantities with
+/// their units and descriptions as comments.
+fn written(text: &ModelText) -> String {
+    let mut out = format!("name = {:?}\n", text.name);
+    let quantities = |out: &mut String, table: &str, rows: &[Quantity]| {
+        if rows.is_empty() {
+            return;
+        }
+        out.push_str(&format!("\n[{table}]\n"));
+        for q in rows {
+            let note = match (q.unit.is_empty(), q.description.is_empty()) {
+                (true, true) => String::new(),
+                (false, true) => format!("  # [{}]", q.unit),
+                (true, false) => format!("  # {}", q.description),
+                (false, false) => format!("  # [{}] {}", q.unit, q.description),
+            };
+            out.push_str(&format!("{} = {}{note}\n", q.name, q.default));
+        }
+    };
+    let expressions = |out: &mut String, table: &str, rows: &[(String, String)]| {
+        if rows.is_empty() {
+            return;
+        }
+        out.push_str(&format!("\n[{table}]\n"));
+        for (name, expr) in rows {
+            out.push_str(&format!("{name} = {expr:?}\n"));
+        }
+    };
+    quantities(&mut out, "states", &text.states);
+    quantities(&mut out, "parameters", &text.parameters);
+    quantities(&mut out, "constants", &text.constants);
+    if !text.inputs.is_empty() {
+        out.push_str("\n[inputs]\n");
+        for (name, interpolation) in &text.inputs {
+            out.push_str(&format!("{name} = {:?}\n", interpolation.name()));
+        }
+    }
+    expressions(&mut out, "variables", &text.variables);
+    expressions(&mut out, "equations", &text.equations);
+    expressions(&mut out, "outputs", &text.outputs);
+    if !text.breakpoints.is_empty() {
+        let list: Vec<String> = text.breakpoints.iter().map(|b| format!("{b:?}")).collect();
+        out.push_str(&format!("\nbreakpoints = [{}]\n", list.join(", ")));
+    }
+    out
 }
 
 /// The constraint's left-hand side sum c_i p_i in natural units, as written in the problem.
