@@ -97,8 +97,8 @@ fn main() {
     println!("| model | rhs (ns) | JVP, 1 direction (ns) | JVP, 2 directions (ns) | jacobian_x (ns) | rhs_vjp (ns) |");
     println!("| --- | ---: | ---: | ---: | ---: | ---: |");
     let mut pairs = vec![("problems/ex4.toml", "problems/ex4-equations.toml", CALLS)];
-    if Path::new("datasets/generate/nozzle200-equations.toml").exists() {
-        pairs.push(("datasets/generate/nozzle200.toml", "datasets/generate/nozzle200-equations.toml", CALLS / 50));
+    if Path::new("benches/nozzle200-equations.toml").exists() {
+        pairs.push(("benches/nozzle200.toml", "benches/nozzle200-equations.toml", CALLS / 50));
     }
     for (built_in, equations, calls) in pairs {
         let (a, b) = (load(built_in), load(equations));
