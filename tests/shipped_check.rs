@@ -12,8 +12,9 @@ fn every_shipped_problem_recovers_its_expected_parameters() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "ident check failed:\n{stdout}\n{stderr}");
-    // Two estimated parameters in each of the six shipped problems, each with an [expect] entry.
+    // Two estimated parameters in each of the six problems of built-in models and in
+    // ex4-equations and mass-spring, three in heated-block, each with an [expect] entry.
     let last = stdout.lines().last().unwrap_or_default();
-    assert_eq!(last, "12 passed, 0 failed", "{stdout}");
-    assert_eq!(stdout.lines().filter(|l| l.ends_with(" ok")).count(), 12, "{stdout}");
+    assert_eq!(last, "19 passed, 0 failed", "{stdout}");
+    assert_eq!(stdout.lines().filter(|l| l.ends_with(" ok")).count(), 19, "{stdout}");
 }

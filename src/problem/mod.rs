@@ -642,7 +642,10 @@ impl Loader<'_> {
             return Ok((source, Some(path), Options::new(), constants));
         }
         if !inline {
-            return Err(self.invalid("model.kind", "must name a model (see `ident models`), or the model's equations must be given"));
+            return Err(self.invalid(
+                "model.kind",
+                "missing field \"kind\": name a built-in model (see `ident models`), or give the model's equations or a model `file`",
+            ));
         }
         let equations = raw.take_equations();
         let definition = definition(self.path, equations, "model.", problem_name)?;
