@@ -256,9 +256,9 @@ mod tests {
                     continue;
                 }
                 let got = d(op, a, b, 0.0, 0);
-                for k in 0..2 {
+                for (k, g) in got.iter().take(2).enumerate() {
                     let want = fd(op, [a, b, 0.0], 0, k);
-                    assert!((got[k] - want).abs() <= 1e-7 * want.abs().max(1.0), "{op:?}({a}, {b}) arg {k}: {} vs {want}", got[k]);
+                    assert!((g - want).abs() <= 1e-7 * want.abs().max(1.0), "{op:?}({a}, {b}) arg {k}: {g} vs {want}");
                 }
             }
         }

@@ -125,7 +125,8 @@ impl Definition {
             return Err(fail(format!("[{p}states]"), "at least one state is needed".into()));
         }
         let mut symbols: HashMap<String, Symbol> = HashMap::new();
-        let groups: [(&str, Vec<&str>, fn(usize) -> Symbol); 5] = [
+        type Group<'t> = (&'static str, Vec<&'t str>, fn(usize) -> Symbol);
+        let groups: [Group; 5] = [
             ("states", text.states.iter().map(|q| q.name.as_str()).collect(), Symbol::State),
             ("parameters", text.parameters.iter().map(|q| q.name.as_str()).collect(), Symbol::Parameter),
             ("constants", text.constants.iter().map(|q| q.name.as_str()).collect(), Symbol::Constant),
@@ -506,9 +507,10 @@ impl EquationModel {
 impl EquationModel {
     /// Instructions of the right-hand side and output tapes.
     pub fn tape_lengths(&self) -> (usize, usize) {
-        (self.rhs.len(), self.outputs.len())
+        (self.rhs.instructions(), self.outputs.instructions())
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn jvp(&self, which: Which, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], m: usize, f: &mut [f64], df: &mut [f64]) {
         let (n, np) = (x.len(), p.len());
         self.evaluated(which, t, x, p, self.n_regs * tape::LANES, |tape, regs, dt| {

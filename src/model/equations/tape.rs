@@ -301,11 +301,11 @@ impl Tape {
                     let [a, b, c] = ins.args;
                     let p = partials(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], regs[dst as usize], ins.imm);
                     let mut d = [0.0; M];
-                    for k in 0..3 {
+                    for (k, (&pk, &arg)) in p.iter().zip(&ins.args).enumerate() {
                         if mask & (1 << k) != 0 {
-                            let x = lane::<M>(dt, ins.args[k]);
-                            for j in 0..M {
-                                d[j] += p[k] * x[j];
+                            let x = lane::<M>(dt, arg);
+                            for (dj, xj) in d.iter_mut().zip(x) {
+                                *dj += pk * xj;
                             }
                         }
                     }
@@ -415,7 +415,7 @@ impl Tape {
     }
 
     /// Number of instructions (leaves excluded), for the record of a model's size.
-    pub fn len(&self) -> usize {
+    pub fn instructions(&self) -> usize {
         self.code.len() + self.time_code.len()
     }
 }

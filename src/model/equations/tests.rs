@@ -83,8 +83,8 @@ fn transposed_products_match_the_transposed_jacobians() {
     let (x, p) = ([0.3, -0.7], [2.0, 0.3, 1.5]);
     let (n, np, no) = (2, 3, 6);
     let t = 0.7;
-    let mut jx = vec![[0.0; 2]; 2];
-    let mut jp = vec![[0.0; 3]; 2];
+    let mut jx = [[0.0; 2]; 2];
+    let mut jp = [[0.0; 3]; 2];
     m.jacobian_x(t, &x, &p, &mut |i, j, v| jx[i][j] = v);
     m.jacobian_p(t, &x, &p, &mut |i, k, v| jp[i][k] = v);
     let lambda = [0.8, -1.3];
@@ -154,10 +154,10 @@ fn a_chain_is_banded_and_its_jacobian_exact() {
     let x: Vec<f64> = (0..n).map(|i| 0.1 * i as f64).collect();
     let mut j = vec![vec![f64::NAN; n]; n];
     m.jacobian_x(0.0, &x, &[1.5], &mut |r, c, v| j[r][c] = v);
-    for r in 0..n {
-        for c in r.saturating_sub(1)..(r + 2).min(n) {
+    for (r, row) in j.iter().enumerate() {
+        for (c, &v) in row.iter().enumerate().take((r + 2).min(n)).skip(r.saturating_sub(1)) {
             let want = if r == c { -3.0 + x[r].cos() } else { 1.5 };
-            assert!((j[r][c] - want).abs() < 1e-15, "J[{r}][{c}] = {}", j[r][c]);
+            assert!((v - want).abs() < 1e-15, "J[{r}][{c}] = {v}");
         }
     }
     assert!(max_rel_error(&m, 0.0, &x, &[1.5]) < 1e-6);
