@@ -264,12 +264,20 @@ impl Tape {
         seed_p: &impl Fn(usize, usize) -> f64,
         out: &mut [f64],
     ) {
-        let seed = |f: &dyn Fn(usize) -> f64| -> [f64; M] { std::array::from_fn(|j| if j0 + j < m { f(j0 + j) } else { 0.0 }) };
+        let lanes = M.min(m - j0);
         for &(reg, i) in &self.states {
-            set_lane(dt, reg, seed(&|j| seed_x(i as usize, j)));
+            let mut d = [0.0; M];
+            for (j, v) in d.iter_mut().enumerate().take(lanes) {
+                *v = seed_x(i as usize, j0 + j);
+            }
+            set_lane(dt, reg, d);
         }
         for &(reg, k) in &self.params {
-            set_lane(dt, reg, seed(&|j| seed_p(k as usize, j)));
+            let mut d = [0.0; M];
+            for (j, v) in d.iter_mut().enumerate().take(lanes) {
+                *v = seed_p(k as usize, j0 + j);
+            }
+            set_lane(dt, reg, d);
         }
         for &(dst, rule) in &self.rules {
             let d: [f64; M] = match rule {
