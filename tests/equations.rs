@@ -381,3 +381,41 @@ fn ident_models_describes_a_model_file() {
     let run = cli_support::ident(&scratch.0, &["models", "m.toml"]);
     cli_support::assert_failure(&run, &["m.toml", "[equations] x", "column 2", "unknown name 'y'"]);
 }
+
+// ---- the generated 200-state model ----
+
+/// models/nozzle200.toml (benches/nozzle_equations.py 100) is the built-in nozzle with 100 nodes
+/// per layer: the graph finds its chain (tridiagonal), and both integrate to the same T2 and T4
+/// at the ex3 samples. The equations group the same physics with different roundings, so the
+/// trajectories agree to the integration tolerance (rtol 1e-8 on temperatures of 300-1300 K),
+/// checked at 1e-6 relative.
+#[test]
+fn the_generated_nozzle_matches_the_built_in_one() {
+    let built_in = common::load(&root().join("benches/nozzle200.toml"));
+    let equations = common::load(&root().join("benches/nozzle200-equations.toml"));
+    let (ea, eb) = (&built_in.experiments[0], &equations.experiments[0]);
+    assert_eq!(eb.model.info().n_states(), 200);
+    assert_eq!(eb.model.sparsity(), ident::model::Sparsity::Banded { lower: 1, upper: 1 });
+    let options = SolverOptions { rtol: 1e-8, atol: 1e-8, ..SolverOptions::default() };
+    let outputs = |problem: &Problem, e: &ident::problem::Experiment| {
+        let p = problem.parameter_values();
+        let ode = OdeProblem { model: e.model.as_ref(), p: &p, t0: e.t0, x0: &e.x0, t_out: &e.times, sensitivities: None };
+        let traj = simulate(&ode, Method::Esdirk5, &options).unwrap_or_else(|e| panic!("{e}"));
+        let info = e.model.info();
+        let (t2, t4) = (info.output_index("T2").unwrap(), info.output_index("T4").unwrap());
+        let mut y = vec![0.0; info.n_outputs()];
+        (0..traj.t.len())
+            .map(|k| {
+                e.model.outputs(traj.t[k], traj.state(k), &p, &mut y);
+                (y[t2], y[t4])
+            })
+            .collect::<Vec<_>>()
+    };
+    let (ya, yb) = (outputs(&built_in, ea), outputs(&equations, eb));
+    for (k, (a, b)) in ya.iter().zip(&yb).enumerate() {
+        assert!((a.0 - b.0).abs() <= 1e-6 * a.0 && (a.1 - b.1).abs() <= 1e-6 * a.1, "sample {k}: {a:?} vs {b:?}");
+    }
+    let p = equations.parameter_values();
+    let x: Vec<f64> = (0..200).map(|i| 300.0 + 2.0 * i as f64).collect();
+    check_derivatives("nozzle200", eb.model.as_ref(), 0.5, &x, &p);
+}
