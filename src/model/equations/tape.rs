@@ -279,39 +279,57 @@ impl Tape {
             }
             set_lane(dt, reg, d);
         }
+        // Every register of the tape is a node of its graph, below n_regs, and an instruction's
+        // arguments precede it: with the two buffers checked once here, the accesses in the loop
+        // need no checks of their own (they are the cost of a forward pass on a small model).
+        assert!(regs.len() >= self.n_regs && dt.len() >= self.n_regs * M);
+        let value_of = |r: usize| {
+            debug_assert!(r < self.n_regs);
+            // SAFETY: r < n_regs <= regs.len(), asserted above.
+            unsafe { *regs.get_unchecked(r) }
+        };
+        let get = |dt: &[f64], r: u32| -> [f64; M] {
+            debug_assert!((r as usize) < self.n_regs);
+            let mut out = [0.0; M];
+            for (j, o) in out.iter_mut().enumerate() {
+                // SAFETY: r < n_regs, so r * M + j < n_regs * M <= dt.len(), asserted above.
+                *o = unsafe { *dt.get_unchecked(r as usize * M + j) };
+            }
+            out
+        };
         for &(dst, rule) in &self.rules {
             let d: [f64; M] = match rule {
-                Rule::Copy(a) => lane(dt, a),
-                Rule::Negate(a) => lane(dt, a).map(|v| -v),
+                Rule::Copy(a) => get(dt, a),
+                Rule::Negate(a) => get(dt, a).map(|v| -v),
                 Rule::Sum(a, b) => {
-                    let (x, y) = (lane::<M>(dt, a), lane::<M>(dt, b));
+                    let (x, y) = (get(dt, a), get(dt, b));
                     std::array::from_fn(|j| x[j] + y[j])
                 }
                 Rule::Difference(a, b) => {
-                    let (x, y) = (lane::<M>(dt, a), lane::<M>(dt, b));
+                    let (x, y) = (get(dt, a), get(dt, b));
                     std::array::from_fn(|j| x[j] - y[j])
                 }
                 Rule::Scale(a, c) => {
-                    let s = regs[c as usize];
-                    lane(dt, a).map(|v| s * v)
+                    let s = value_of(c as usize);
+                    get(dt, a).map(|v| s * v)
                 }
                 Rule::Product(a, b) => {
-                    let (va, vb) = (regs[a as usize], regs[b as usize]);
-                    let (x, y) = (lane::<M>(dt, a), lane::<M>(dt, b));
+                    let (va, vb) = (value_of(a as usize), value_of(b as usize));
+                    let (x, y) = (get(dt, a), get(dt, b));
                     std::array::from_fn(|j| vb * x[j] + va * y[j])
                 }
                 Rule::DivideBy(a, b) => {
-                    let s = 1.0 / regs[b as usize];
-                    lane(dt, a).map(|v| s * v)
+                    let s = 1.0 / value_of(b as usize);
+                    get(dt, a).map(|v| s * v)
                 }
                 Rule::General { instr, mask } => {
                     let ins = self.code[instr as usize];
                     let [a, b, c] = ins.args;
-                    let p = partials(ins.op, regs[a as usize], regs[b as usize], regs[c as usize], regs[dst as usize], ins.imm);
+                    let p = partials(ins.op, value_of(a as usize), value_of(b as usize), value_of(c as usize), value_of(dst as usize), ins.imm);
                     let mut d = [0.0; M];
                     for (k, (&pk, &arg)) in p.iter().zip(&ins.args).enumerate() {
                         if mask & (1 << k) != 0 {
-                            let x = lane::<M>(dt, arg);
+                            let x = get(dt, arg);
                             for (dj, xj) in d.iter_mut().zip(x) {
                                 *dj += pk * xj;
                             }
@@ -320,7 +338,11 @@ impl Tape {
                     d
                 }
             };
-            set_lane(dt, dst, d);
+            debug_assert!((dst as usize) < self.n_regs);
+            for (j, v) in d.into_iter().enumerate() {
+                // SAFETY: dst < n_regs, as for `get`.
+                unsafe { *dt.get_unchecked_mut(dst as usize * M + j) = v };
+            }
         }
         let nr = self.roots.len();
         for (i, (&r, &act)) in self.roots.iter().zip(&self.root_active).enumerate() {
