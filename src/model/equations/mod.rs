@@ -441,7 +441,8 @@ thread_local! {
     /// Register files of the equation models, reused across calls on a thread: values, and
     /// tangents or adjoints, grown to the largest model seen; and which model's tape at which
     /// time the values hold (see `Tape::values`).
-    static REGISTERS: RefCell<Registers> = const { RefCell::new(Registers { values: Vec::new(), derivatives: Vec::new(), holds: None }) };
+    static REGISTERS: RefCell<Registers> =
+        const { RefCell::new(Registers { values: Vec::new(), derivatives: Vec::new(), holds: None, x: Vec::new(), p: Vec::new() }) };
 }
 
 /// Each compiled model has its own number, so that registers filled by one are never taken for
@@ -453,6 +454,14 @@ struct Registers {
     derivatives: Vec<f64>,
     /// (model id, tape, bits of t) of the values, when they are a complete evaluation.
     holds: Option<(u64, u8, u64)>,
+    /// The states and parameters of that evaluation.
+    x: Vec<f64>,
+    p: Vec<f64>,
+}
+
+/// Equal bit for bit (0.0 and -0.0 differ, a NaN equals itself): then every register is the same.
+fn same_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(u, v)| u.to_bits() == v.to_bits())
 }
 
 /// The tapes of a model, numbered for `Registers::holds`.
@@ -480,7 +489,7 @@ impl EquationModel {
         let n = self.n_regs;
         REGISTERS.with(|cell| match cell.try_borrow_mut() {
             Ok(mut bufs) => {
-                let Registers { values, derivatives, holds } = &mut *bufs;
+                let Registers { values, derivatives, holds, x: last_x, p: last_p } = &mut *bufs;
                 if values.len() < n {
                     values.resize(n, 0.0);
                 }
@@ -489,10 +498,18 @@ impl EquationModel {
                 }
                 let key = (self.id, which as u8, t.to_bits());
                 let same_time = *holds == Some(key);
-                // Cleared while evaluating: a panic in between must not leave a false claim.
-                *holds = None;
-                tape.values(&mut values[..n], t, x, p, &self.signals, same_time);
-                *holds = Some(key);
+                // The sensitivities' corrector iterations evaluate the same point with new
+                // directions: then the values stand as they are.
+                if !(same_time && same_bits(last_x, x) && same_bits(last_p, p)) {
+                    // Cleared while evaluating: a panic in between must not leave a false claim.
+                    *holds = None;
+                    tape.values(&mut values[..n], t, x, p, &self.signals, same_time);
+                    last_x.clear();
+                    last_x.extend_from_slice(x);
+                    last_p.clear();
+                    last_p.extend_from_slice(p);
+                    *holds = Some(key);
+                }
                 f(tape, &mut values[..n], &mut derivatives[..n2])
             }
             Err(_) => {

@@ -195,25 +195,35 @@ impl Tape {
     /// sensitivities after them), and a supply voltage's cos and exp are then paid once.
     #[inline]
     pub fn values(&self, regs: &mut [f64], t: f64, x: &[f64], p: &[f64], inputs: &[Signal], same_time: bool) {
+        // Every register of the tape is a node of its graph, below n_regs: with this one check
+        // the stores below need none of their own.
+        assert!(regs.len() >= self.n_regs);
+        let set = |regs: &mut [f64], reg: u32, v: f64| {
+            debug_assert!((reg as usize) < self.n_regs);
+            // SAFETY: reg < n_regs <= regs.len(), asserted above.
+            unsafe { *regs.get_unchecked_mut(reg as usize) = v }
+        };
         if !same_time {
             for &(reg, v) in &self.constants {
-                regs[reg as usize] = v;
+                set(regs, reg, v);
             }
             for &reg in &self.times {
-                regs[reg as usize] = t;
+                set(regs, reg, t);
             }
             for &(reg, i) in &self.inputs {
-                regs[reg as usize] = inputs[i as usize].at(t);
+                set(regs, reg, inputs[i as usize].at(t));
             }
-            run(&self.time_code, regs);
+            // SAFETY: the tape's registers are below n_regs <= regs.len(), asserted above.
+            unsafe { run(&self.time_code, regs) };
         }
         for &(reg, i) in &self.states {
-            regs[reg as usize] = x[i as usize];
+            set(regs, reg, x[i as usize]);
         }
         for &(reg, k) in &self.params {
-            regs[reg as usize] = p[k as usize];
+            set(regs, reg, p[k as usize]);
         }
-        run(&self.code, regs);
+        // SAFETY: as above.
+        unsafe { run(&self.code, regs) };
     }
 
     /// The roots' values after [`Tape::values`].
@@ -452,20 +462,18 @@ impl Tape {
 
 /// Executes instructions over the register file; the commonest operations are spelt out so
 /// that they read only the registers they use.
+///
+/// # Safety
+/// Every register an instruction names (its destination and arguments) must be below
+/// `regs.len()`; a tape's are below its `n_regs`.
 #[inline(always)]
-fn run(code: &[Instr], regs: &mut [f64]) {
+unsafe fn run(code: &[Instr], regs: &mut [f64]) {
     for ins in code {
         let [a, b, c] = ins.args;
-        // Every register of an instruction is below its destination (arguments precede
-        // results in the graph), so one check of the destination covers all four accesses.
         let dst = ins.dst as usize;
-        assert!(dst < regs.len());
-        let r = |k: u32| {
-            debug_assert!((k as usize) < dst || (k == 0 && dst == 0));
-            // SAFETY: k <= dst < regs.len() (arguments precede their node; an unused argument
-            // is 0), checked by the assert above.
-            unsafe { *regs.get_unchecked(k as usize) }
-        };
+        debug_assert!(dst < regs.len() && a as usize <= dst && b as usize <= dst && c as usize <= dst);
+        // SAFETY: the caller's promise: every register of `code` is below regs.len().
+        let r = |k: u32| unsafe { *regs.get_unchecked(k as usize) };
         let v = match ins.op {
             Op::Add => r(a) + r(b),
             Op::Sub => r(a) - r(b),
@@ -474,6 +482,7 @@ fn run(code: &[Instr], regs: &mut [f64]) {
             Op::Neg => -r(a),
             op => value(op, r(a), r(b), r(c), ins.imm),
         };
-        regs[dst] = v;
+        // SAFETY: as above.
+        unsafe { *regs.get_unchecked_mut(dst) = v };
     }
 }
