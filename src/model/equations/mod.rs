@@ -499,15 +499,21 @@ impl EquationModel {
                 let key = (self.id, which as u8, t.to_bits());
                 let same_time = *holds == Some(key);
                 // The sensitivities' corrector iterations evaluate the same point with new
-                // directions: then the values stand as they are.
-                if !(same_time && same_bits(last_x, x) && same_bits(last_p, p)) {
+                // directions: then the values stand as they are. Only calls that go on to
+                // derivatives (n2 > 0) look for that: a bare right-hand side is the Newton
+                // iteration's, at a new state every time, and only forgets the point.
+                let derivatives_follow = n2 > 0;
+                let repeated = derivatives_follow && same_time && same_bits(last_x, x) && same_bits(last_p, p);
+                if !repeated {
                     // Cleared while evaluating: a panic in between must not leave a false claim.
                     *holds = None;
                     tape.values(&mut values[..n], t, x, p, &self.signals, same_time);
                     last_x.clear();
-                    last_x.extend_from_slice(x);
                     last_p.clear();
-                    last_p.extend_from_slice(p);
+                    if derivatives_follow {
+                        last_x.extend_from_slice(x);
+                        last_p.extend_from_slice(p);
+                    }
                     *holds = Some(key);
                 }
                 f(tape, &mut values[..n], &mut derivatives[..n2])
