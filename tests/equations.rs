@@ -419,3 +419,36 @@ fn the_generated_nozzle_matches_the_built_in_one() {
     let x: Vec<f64> = (0..200).map(|i| 300.0 + 2.0 * i as f64).collect();
     check_derivatives("nozzle200", eb.model.as_ref(), 0.5, &x, &p);
 }
+
+/// x' = -1/(2x) from x = 1 is x = sqrt(1 - t), which reaches 0 at t = 1 with an infinite
+/// slope: both integrators must fail there as a value, never panic.
+#[test]
+fn a_non_finite_right_hand_side_fails_the_integration() {
+    let scratch = Scratch::new("eq-nonfinite");
+    let mut data = String::from("t,x\n");
+    for k in 0..=20 {
+        data.push_str(&format!("{},0\n", k as f64 * 0.1));
+    }
+    scratch.write("x.csv", &data);
+    let problem = scratch.problem(
+        "p.toml",
+        r#"name = "blowup"
+[model]
+states = { x = 1.0 }
+equations = { x = "-1/(2*x) + 0*sqrt(x)" }
+[[experiments]]
+name = "run"
+data = "x.csv"
+  [[experiments.observables]]
+  output = "x"
+  sigma = 0.01
+"#,
+    );
+    let e = &problem.experiments[0];
+    for method in [Method::Dopri5, Method::Esdirk5] {
+        let ode = OdeProblem { model: e.model.as_ref(), p: &[], t0: 0.0, x0: &e.x0, t_out: &e.times, sensitivities: None };
+        let failure = simulate(&ode, method, &SolverOptions::default()).expect_err("the solution ends at t = 1");
+        // The last accepted step may carry x a rounding past zero before sqrt(x) turns NaN.
+        assert!(failure.t > 0.9 && failure.t < 1.0 + 1e-6, "{method:?} failed at t = {}", failure.t);
+    }
+}
