@@ -3,8 +3,9 @@
 //!
 //! Two layers, so that the rest of `ident` never depends on how a model is written:
 //! - [`Model`] is the object-safe interface that the integrators, the stiffness analysis and the
-//!   objective use. A model defined at run time from equations in a problem file implements it
-//!   directly (its expression tree is evaluated over dual numbers the same way).
+//!   objective use. A model written as equations in a problem or model file implements it
+//!   directly ([`equations`]: the text compiled to register tapes, whose forward and reverse
+//!   passes give the same exact derivatives).
 //! - [`Equations`] is how the built-in models are written: the right-hand side and the outputs
 //!   once, generic over num-dual's [`DualNum`], so that [`BuiltIn`] derives exact Jacobian-vector
 //!   products and Jacobians from them by seeding dual numbers (forward-mode AD).

@@ -2,7 +2,9 @@
 //! (CSV)"). [`Problem::load`] reads the TOML (schema in [`schema`]), builds the model, checks
 //! every value against it and reads the data, so that the rest of `ident` receives a problem in
 //! which every name resolves and every number is usable. Anything wrong is a [`ProblemError`]
-//! of one line naming the file and the key, or the data file's row and column.
+//! of one line naming the file and the key, or the data file's row and column. A model written
+//! as equations ("Models written in the problem file") is read into a `Definition` once and
+//! compiled per experiment, with that experiment's constants and measured inputs.
 
 mod constraints;
 mod data;

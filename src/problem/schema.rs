@@ -1,4 +1,5 @@
-//! The problem file as written (SPEC.md, "Problem file (TOML)"): serde structs that mirror the
+//! The problem file as written (SPEC.md, "Problem file (TOML)", and "Models written in the
+//! problem file" for `[model]` and model files): serde structs that mirror the
 //! TOML one to one. Every table denies unknown keys, so a misspelt key is an error with its line
 //! and column instead of a silently ignored setting. Values are checked afterwards, in
 //! `problem::Problem::from_toml`, where the model is known.
