@@ -44,6 +44,10 @@ impl Signal {
         // The number of samples at or before t: the hold's sample is the last of them, so a
         // sample time itself reads the new value (right-continuity).
         let k = times.partition_point(|&s| s <= t);
+        if values.len() != times.len() || values.is_empty() {
+            // Not a signal the problem layer builds; a value that fails the integration, not a panic.
+            return f64::NAN;
+        }
         if k == 0 {
             return values[0];
         }
@@ -79,6 +83,14 @@ mod tests {
         assert_eq!(s.at(3.9), 20.0);
         assert_eq!(s.at(4.0), 0.0);
         assert_eq!(s.at(100.0), 0.0);
+    }
+
+    #[test]
+    fn a_malformed_signal_reads_as_nan() {
+        let empty = Signal { interpolation: Interpolation::Linear, times: vec![], values: vec![] };
+        assert!(empty.at(1.0).is_nan());
+        let ragged = Signal { interpolation: Interpolation::Previous, times: vec![0.0, 1.0], values: vec![1.0] };
+        assert!(ragged.at(0.5).is_nan());
     }
 
     #[test]
