@@ -3,8 +3,9 @@
 //!
 //! Two layers, so that the rest of `ident` never depends on how a model is written:
 //! - [`Model`] is the object-safe interface that the integrators, the stiffness analysis and the
-//!   objective use. A model defined at run time from equations in a problem file implements it
-//!   directly (its expression tree is evaluated over dual numbers the same way).
+//!   objective use. A model written as equations in a problem or model file implements it
+//!   directly ([`equations`]: the text compiled to register tapes, whose forward and reverse
+//!   passes give the same exact derivatives).
 //! - [`Equations`] is how the built-in models are written: the right-hand side and the outputs
 //!   once, generic over num-dual's [`DualNum`], so that [`BuiltIn`] derives exact Jacobian-vector
 //!   products and Jacobians from them by seeding dual numbers (forward-mode AD).
@@ -13,6 +14,7 @@ mod catalogue;
 pub mod reverse;
 pub mod dc_motor;
 pub mod dc_motor_drive;
+pub mod equations;
 pub mod hydraulic_loop;
 pub mod nonlinear_rlc;
 pub mod nozzle;
@@ -249,6 +251,15 @@ pub trait Model: Send + Sync {
     /// stop there and restart, so that no step straddles a discontinuity of a derivative.
     fn breakpoints(&self, _p: &[f64]) -> Vec<f64> {
         Vec::new()
+    }
+
+    /// Whether f may jump at a breakpoint (a held input), not only have a kink there. The
+    /// integrators then evaluate the stages at the end of a step that ends on a breakpoint at
+    /// the float just before it, so that the step sees the values before the jump and the next
+    /// step, which starts there, those after it: u(t_k) = u_k (right-continuity) with no step
+    /// straddling the jump. False keeps every stage time exact.
+    fn breakpoints_are_jumps(&self) -> bool {
+        false
     }
 }
 

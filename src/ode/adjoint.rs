@@ -69,6 +69,9 @@ struct StepRecord {
     /// The step's end (t + h, or the segment end it was clipped to exactly).
     t_end: f64,
     h: f64,
+    /// No stage was evaluated after this time (`Model::breakpoints_are_jumps`: the last step of
+    /// a segment evaluates its end stages just below a jump).
+    stage_limit: f64,
     /// The first step of a segment: its K_1 was evaluated afresh, not carried from the
     /// previous step's last stage, and its interpolant has no previous step.
     segment_start: bool,
@@ -99,9 +102,10 @@ impl Tape {
         Tape { method, n, steps: Vec::new(), values: Vec::new(), samples: Vec::new() }
     }
 
-    pub(super) fn push_step(&mut self, t: f64, t_end: f64, h: f64, segment_start: bool, y: &[f64], k: &[f64]) {
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn push_step(&mut self, t: f64, t_end: f64, h: f64, stage_limit: f64, segment_start: bool, y: &[f64], k: &[f64]) {
         let n = self.n;
-        self.steps.push(StepRecord { t, t_end, h, segment_start });
+        self.steps.push(StepRecord { t, t_end, h, stage_limit, segment_start });
         self.values.extend_from_slice(&y[..n]);
         self.values.extend_from_slice(&k[..STAGES * n]);
     }
@@ -262,7 +266,9 @@ pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states
 
         // The stages, last to second.
         for i in (1..STAGES).rev() {
+            // The stage times of the forward step, clamped as it clamped them.
             let ti = if i == STAGES - 1 { step.t_end } else { step.t + coef.c[i] * h };
+            let ti = ti.min(step.stage_limit);
             z.copy_from_slice(y);
             for j in 0..=i {
                 let a = h * coef.a[i][j];

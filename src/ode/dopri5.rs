@@ -105,6 +105,7 @@ pub fn integrate(
     let n = sys.n;
     let (rtol, atol) = (options.rtol, options.atol);
     let weights = dense_weights();
+    let jumps = sys.model.breakpoints_are_jumps();
     // Work arrays, allocated once.
     let mut k = vec![0.0; STAGES * len];
     let mut stage = vec![0.0; len];
@@ -153,6 +154,8 @@ pub fn integrate(
                     }
                 }
                 let ti = if i == STAGES - 1 { t_new } else { t + C[i] * h };
+                // A jump at the segment's end belongs to the next segment (Model::breakpoints_are_jumps).
+                let ti = if last && jumps { ti.min(t_end.next_down()) } else { ti };
                 if !sys.derivative(ti, &stage, &mut k[i * len..(i + 1) * len]) {
                     finite = false;
                     break;
@@ -209,7 +212,7 @@ pub fn integrate(
                         }
                     }
                 }
-                out.record_stages(t, t_new, h, segment_start, y, &k);
+                out.record_stages(t, t_new, h, if last && jumps { t_end.next_down() } else { f64::INFINITY }, segment_start, y, &k);
                 segment_start = false;
                 out.record_step(t, t_new, h, &coeffs, &y_new, &mut scratch);
                 y.copy_from_slice(&y_new);

@@ -34,11 +34,13 @@ impl<'a> SampleOutput<'a> {
     }
 
     /// Records an accepted step for the adjoint (when a tape is kept): its start y, its stage
-    /// derivatives `k` (every stage, blocks of n) and whether it opens a segment. Called before
-    /// [`SampleOutput::record_step`] of the same step.
-    pub fn record_stages(&mut self, t: f64, t_end: f64, h: f64, segment_start: bool, y: &[f64], k: &[f64]) {
+    /// derivatives `k` (every stage, blocks of n), the latest time its stages were evaluated at
+    /// (just below a segment's end where the model jumps there, else infinite) and whether it
+    /// opens a segment. Called before [`SampleOutput::record_step`] of the same step.
+    #[allow(clippy::too_many_arguments)]
+    pub fn record_stages(&mut self, t: f64, t_end: f64, h: f64, stage_limit: f64, segment_start: bool, y: &[f64], k: &[f64]) {
         if let Some(tape) = self.tape.as_mut() {
-            tape.push_step(t, t_end, h, segment_start, y, k);
+            tape.push_step(t, t_end, h, stage_limit, segment_start, y, k);
         }
     }
 

@@ -94,6 +94,8 @@ pub struct FitSummary {
     /// True values of estimated parameters, from the problem's `[expect]` values (the truth a
     /// synthetic dataset was generated from): drawn in the field-profile plots.
     pub truth: Vec<(String, f64)>,
+    /// The model's text and measured inputs, when it is written as equations.
+    pub equations: Option<EquationsRow>,
 }
 
 /// `[fit] regularization` at the estimate: the penalty beside the data misfit, and how the weight
@@ -121,6 +123,30 @@ pub struct RegularizationRow {
     /// (weight, data misfit) of every trial of the search, in the order run.
     pub trials: Vec<(f64, f64)>,
     pub note: Option<String>,
+}
+
+/// A model written as equations (SPEC.md: "a fit report of such a model prints its equations").
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct EquationsRow {
+    /// The model file, or empty when the equations stand in the problem file.
+    pub file: String,
+    pub description: String,
+    /// The model as a model file would hold it.
+    pub text: String,
+    pub inputs: Vec<InputRow>,
+}
+
+/// One measured input of one experiment, with its samples.
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct InputRow {
+    pub experiment: String,
+    pub input: String,
+    /// "linear" | "previous".
+    pub interpolation: String,
+    pub column: String,
+    pub data_file: String,
+    pub times: Vec<f64>,
+    pub values: Vec<f64>,
 }
 
 /// An estimated parameter (a model parameter, an initial state "x0.<state>" or a noise level
@@ -569,6 +595,7 @@ pub(crate) mod tests {
             method_reason: "the default".into(),
             regularization: None,
             truth: vec![],
+            equations: None,
         }
     }
 
