@@ -27,14 +27,28 @@ fn check_problem(problem: &Problem, what: &str) -> gradcheck::GradientCheck {
     c
 }
 
-/// Every shipped problem with each integrator, except the explicit method on a stiff problem
-/// (ex4's electrical pole at -1e5 1/s would take dopri5 about 9e5 steps).
+/// Whether the stiffness analysis at the initial values calls any experiment stiff.
+fn stiff(problem: &Problem) -> bool {
+    let layout = ident::objective::Layout::new(problem);
+    let theta: Vec<f64> = problem.estimated().iter().map(|q| q.initial).collect();
+    problem.experiments.iter().any(|exp| {
+        let (p, x0) = layout.apply(exp, &theta);
+        ident::objective::analyse(problem, exp, &p, &x0).is_ok_and(|a| a.stiff)
+    })
+}
+
+/// Every shipped problem with each integrator, except the explicit method on a stiff problem:
+/// ex4's electrical pole at -1e5 1/s takes dopri5 about 9e5 steps at its stability limit, where
+/// the step control keeps the solution bounded but the discrete propagator of a step (whose
+/// transpose the adjoint applies) has norm above one, so its product over the steps, the
+/// discrete solution's true sensitivity, overflows. The adjoint reports that as a failed
+/// evaluation; "auto" integrates stiff problems with esdirk5.
 #[test]
 fn adjoint_matches_forward_and_finite_differences_on_every_shipped_problem() {
     for path in shipped_problems() {
         for method in Method::ALL {
             let mut problem = common::load(&path);
-            if method == Method::Dopri5 && problem.name == "ex4" {
+            if method == Method::Dopri5 && stiff(&problem) {
                 continue;
             }
             problem.solver.integrator = IntegratorChoice::Method(method);
