@@ -18,8 +18,11 @@
 //!
 //! Tolerance: forward and adjoint are each the exact derivative of a solve at rtol, with
 //! different step sequences (the forward one also controls the sensitivities' error), so they
-//! differ by about the integration error, taken as `TOL_EXACT_FACTOR * rtol`; against finite
-//! differences `TOL_FD_FACTOR * rtol^(4/5)` is added. Components are compared relative to the
+//! differ by about the integration error. A solve of N steps commits N local errors of at most
+//! rtol each, of random sign, so its global error grows like sqrt(N) rtol; the comparison allows
+//! `TOL_EXACT_FACTOR * sqrt(N) * rtol` (N the plain solve's accepted steps, all experiments),
+//! room for a stability amplification of ten. Against finite differences
+//! `TOL_FD_FACTOR * rtol^(4/5)` is added. Components are compared relative to the
 //! larger of the pair plus a floor of the same tolerance times the largest component, so that a
 //! component near zero beside large ones is not judged on its own roundoff.
 
@@ -30,9 +33,9 @@ use crate::fit::{self, FitError};
 use crate::objective::Differentiation;
 use crate::problem::Problem;
 
-/// Global integration error relative to rtol that the comparison allows (a solve's global error
-/// is its local tolerance amplified by the problem's stability, rarely more than a few hundred).
-pub const TOL_EXACT_FACTOR: f64 = 100.0;
+/// The allowed difference of forward and adjoint in units of sqrt(N) rtol (see the module
+/// documentation).
+pub const TOL_EXACT_FACTOR: f64 = 10.0;
 /// The finite differences' rtol^(4/5) error, with room for a large fifth derivative.
 pub const TOL_FD_FACTOR: f64 = 30.0;
 
@@ -224,7 +227,9 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
     })
     .map_err(GradcheckError::Evaluation)?;
 
-    let tol_exact = TOL_EXACT_FACTOR * rtol;
+    // adjoint_work counts the forward's steps and as many backward.
+    let forward_steps = (adjoint_work.steps / 2).max(1) as f64;
+    let tol_exact = TOL_EXACT_FACTOR * forward_steps.sqrt() * rtol;
     let tol_fd = tol_exact + TOL_FD_FACTOR * rtol.powf(0.8);
     Ok(GradientCheck {
         parameters: config.parameters.iter().map(|q| q.name.clone()).collect(),
