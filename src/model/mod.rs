@@ -678,6 +678,27 @@ mod tests {
     use super::*;
     use crate::test_support::sequence;
 
+    /// Every model with its default options, and the options that change the equations.
+    fn variants() -> Vec<(&'static str, Options)> {
+        let option = |name: &str, v: OptionValue| Options::from([(name.to_string(), v)]);
+        let mut cases: Vec<(&str, Options)> = KINDS.iter().map(|&k| (k, Options::new())).collect();
+        cases.push(("nozzle", option("outer", OptionValue::Text("radiation".into()))));
+        cases.push(("nozzle", option("nodes", OptionValue::Integer(13))));
+        cases.push(("nozzle", option("conductivity", OptionValue::Text("per_cell".into()))));
+        cases.push(("nonlinear_rlc", option("source", OptionValue::Text("sin_atan".into()))));
+        cases.push(("reaction_wheel", option("damper", OptionValue::Text("linear".into()))));
+        cases.push(("hydraulic_loop", option("cooler", OptionValue::Text("off".into()))));
+        cases
+    }
+
+    /// The model's default state and parameters, perturbed by up to 10% (and the state by 0.01
+    /// more, so that zero defaults move too).
+    fn perturbed(info: &ModelInfo, next: &mut impl FnMut() -> f64) -> (Vec<f64>, Vec<f64>) {
+        let x = info.default_x0().iter().map(|v| v * (1.0 + 0.1 * next()) + 0.01 * next()).collect();
+        let p = info.default_parameters().iter().map(|v| v * (1.0 + 0.1 * next())).collect();
+        (x, p)
+    }
+
     /// Only `rhs_jvp`: the trait's default `rhs_jvp_many`.
     struct OneAtATime(Box<dyn Model>);
 
@@ -713,17 +734,10 @@ mod tests {
     #[test]
     fn products_of_several_directions_match_one_at_a_time() {
         let mut next = sequence(3);
-        let option = |name: &str, v: OptionValue| Options::from([(name.to_string(), v)]);
-        let mut cases: Vec<(&str, Options)> = KINDS.iter().map(|&k| (k, Options::new())).collect();
-        cases.push(("nozzle", option("outer", OptionValue::Text("radiation".into()))));
-        cases.push(("nozzle", option("nodes", OptionValue::Integer(13))));
-        cases.push(("nonlinear_rlc", option("source", OptionValue::Text("sin_atan".into()))));
-        cases.push(("hydraulic_loop", option("cooler", OptionValue::Text("off".into()))));
-        for (kind, options) in &cases {
+        for (kind, options) in &variants() {
             let built = build(kind, options, &Constants::new()).unwrap();
             let info = built.info().clone();
-            let x: Vec<f64> = info.default_x0().iter().map(|v| v * (1.0 + 0.1 * next()) + 0.01 * next()).collect();
-            let p: Vec<f64> = info.default_parameters().iter().map(|v| v * (1.0 + 0.1 * next())).collect();
+            let (x, p) = perturbed(&info, &mut next);
             let (n, np) = (x.len(), p.len());
             let default = OneAtATime(build(kind, options, &Constants::new()).unwrap());
             for m in 1..=5 {
@@ -759,18 +773,10 @@ mod tests {
     #[test]
     fn transposed_products_match_the_transposed_jacobians() {
         let mut next = sequence(11);
-        let option = |name: &str, v: OptionValue| Options::from([(name.to_string(), v)]);
-        let mut cases: Vec<(&str, Options)> = KINDS.iter().map(|&k| (k, Options::new())).collect();
-        cases.push(("nozzle", option("outer", OptionValue::Text("radiation".into()))));
-        cases.push(("nozzle", option("conductivity", OptionValue::Text("per_cell".into()))));
-        cases.push(("nonlinear_rlc", option("source", OptionValue::Text("sin_atan".into()))));
-        cases.push(("reaction_wheel", option("damper", OptionValue::Text("linear".into()))));
-        cases.push(("hydraulic_loop", option("cooler", OptionValue::Text("off".into()))));
-        for (kind, options) in &cases {
+        for (kind, options) in &variants() {
             let model = build(kind, options, &Constants::new()).unwrap();
             let info = model.info().clone();
-            let x: Vec<f64> = info.default_x0().iter().map(|v| v * (1.0 + 0.1 * next()) + 0.01 * next()).collect();
-            let p: Vec<f64> = info.default_parameters().iter().map(|v| v * (1.0 + 0.1 * next())).collect();
+            let (x, p) = perturbed(&info, &mut next);
             let (n, np, no) = (x.len(), p.len(), info.n_outputs());
             let t = 0.7;
             let lambda: Vec<f64> = (0..n).map(|_| next()).collect();
