@@ -10,6 +10,7 @@ pub mod cli;
 pub mod estimate;
 pub mod fit;
 pub mod gradcheck;
+pub mod interrupt;
 pub mod ode;
 pub mod problem;
 pub mod report;

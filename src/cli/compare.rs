@@ -27,7 +27,15 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let overrides = Overrides { starts: args.fit.starts.map(|n| n as usize), seed: args.fit.seed, gradient: None };
     let mut fits = Vec::new();
     for (i, (problem, path)) in problems.iter().zip(&args.problems).enumerate() {
-        let run = fit::fit(problem, overrides, &|_| {}).map_err(|e| super::fit_error(e, path))?;
+        if crate::interrupt::requested() {
+            break;
+        }
+        let run = match fit::fit(problem, overrides, &|_| {}) {
+            Ok(run) => run,
+            // A fit that an interruption left without a finished start is left out.
+            Err(_) if crate::interrupt::requested() => break,
+            Err(e) => return Err(super::fit_error(e, path)),
+        };
         fits.push(report::summary::summarise(problem, &run, &command));
         if let Some(bar) = &bar {
             bar.set_position(i as u64 + 1);
@@ -36,9 +44,21 @@ pub fn run(args: Args) -> Result<ExitCode> {
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
+    let interrupted = crate::interrupt::requested().then(|| {
+        let cut = fits.iter().filter(|f| f.interrupted.is_some()).count();
+        format!(
+            "stopped by SIGINT: {} of {} problems fitted ({} of them with part of their starts); the ranking is over those",
+            fits.len(),
+            problems.len(),
+            cut
+        )
+    });
+    if fits.is_empty() {
+        anyhow::bail!("no problem was fitted before the interruption");
+    }
     let comparison = report::compare::rank(&fits);
     let out = args.fit.out.clone().unwrap_or_else(|| PathBuf::from("reports").join("compare"));
-    report::compare::write(&fits, &comparison, &command, &out)?;
+    report::compare::write(&fits, &comparison, &command, interrupted.as_deref(), &out)?;
     if !args.fit.quiet {
         for w in &comparison.warnings {
             eprintln!("warning: {w}");
@@ -65,7 +85,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             _ => println!("preferred: {preferred} (the only fit); report in {}", report.display()),
         }
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::finished(interrupted.is_some()))
 }
 
 /// The command line that reproduces the comparison (paths as the user gave them).

@@ -55,7 +55,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
         println!("  objective {} ({}), report in {}", super::sig(summary.goodness.objective), summary.goodness.loss, out.join("report.md").display());
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::finished(summary.interrupted.is_some()))
 }
 
 /// The command line that reproduces the report (paths as the user gave them).

@@ -45,6 +45,7 @@ enum Command {
 
 pub fn main() -> ExitCode {
     restore_default_sigpipe();
+    crate::interrupt::install();
     std::panic::set_hook(Box::new(|info| {
         // A panic is a bug in ident, never the user's fault: say so in one line, no backtrace.
         let what = info.payload().downcast_ref::<&str>().map(|s| s.to_string())
@@ -72,6 +73,12 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(code) => code,
+        // Whatever failed after an interruption failed because of it (no start finished, say):
+        // the status says interrupted, as the shell expects of a Ctrl-C.
+        Err(e) if crate::interrupt::requested() => {
+            eprintln!("error: interrupted: {}", one_line(&cause_chain(&e)));
+            ExitCode::from(crate::interrupt::EXIT_STATUS)
+        }
         Err(e) => {
             eprintln!("error: {}", one_line(&cause_chain(&e)));
             ExitCode::from(1)
@@ -95,6 +102,15 @@ fn cause_chain(e: &anyhow::Error) -> String {
 /// Joins a message onto one line: the contract promises a one-line cause.
 fn one_line(message: &str) -> String {
     message.split('\n').map(str::trim).filter(|s| !s.is_empty()).collect::<Vec<_>>().join(" ")
+}
+
+/// The exit status of a command whose outputs are written: 130 when SIGINT cut its work short.
+fn finished(interrupted: bool) -> ExitCode {
+    if interrupted {
+        ExitCode::from(crate::interrupt::EXIT_STATUS)
+    } else {
+        ExitCode::SUCCESS
+    }
 }
 
 /// Whether long work may draw a progress bar: only on a terminal and without --quiet.

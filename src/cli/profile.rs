@@ -44,7 +44,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
     }
     let out = args.fit.out.clone().unwrap_or_else(|| super::default_out_dir(&problem));
     let summary = report::summary::summarise(&problem, &run, &command(&args));
-    report::profile::write(&summary, &run.estimate.uncertainty, &profiles, &out)?;
+    let interrupted = crate::interrupt::requested();
+    report::profile::write(&summary, &run.estimate.uncertainty, &profiles, interrupted, &out)?;
     if !args.fit.quiet {
         println!("{}: profile likelihood, 95% likelihood-ratio intervals (Wald in brackets)", problem.name);
         let end = |v: Option<f64>| v.map_or_else(|| "open".to_string(), super::sig);
@@ -62,7 +63,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
         println!("  report in {}", out.join("profile.md").display());
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(super::finished(interrupted))
 }
 
 /// The command line that reproduces the outputs (paths as the user gave them).

@@ -44,9 +44,9 @@ pub fn run(args: Args) -> Result<ExitCode> {
         (Some(dir), _) => {
             std::fs::create_dir_all(dir).with_context(|| format!("{}", dir.display()))?;
             let j = dir.join("stiffness.json");
-            std::fs::write(&j, serde_json::to_string_pretty(&doc)? + "\n").with_context(|| format!("{}", j.display()))?;
+            crate::report::write_atomically(&j, (serde_json::to_string_pretty(&doc)? + "\n").as_bytes()).with_context(|| format!("{}", j.display()))?;
             let m = dir.join("stiffness.md");
-            std::fs::write(&m, &markdown).with_context(|| format!("{}", m.display()))?;
+            crate::report::write_atomically(&m, markdown.as_bytes()).with_context(|| format!("{}", m.display()))?;
             if args.json {
                 println!("{}", serde_json::to_string_pretty(&doc)?);
             }

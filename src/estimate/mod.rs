@@ -247,6 +247,8 @@ pub enum EstimationError {
     AllStartsFailed { first: String },
     #[error("{0}")]
     Final(String),
+    #[error("interrupted before any start finished")]
+    Interrupted,
 }
 
 /// The result of one local run.
@@ -298,6 +300,8 @@ pub struct MultistartSummary {
     pub best_index: usize,
     /// Final objective of every start in start order (None: failed), the waterfall's data.
     pub final_values: Vec<Option<f64>>,
+    /// Whether an interruption skipped starts (`starts` then counts those that ran).
+    pub interrupted: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -470,6 +474,12 @@ pub(crate) fn estimate_at_weight(
         },
         progress,
     );
+    // An interrupted multistart reports the starts that finished (a start in flight finishes).
+    let interrupted = starts.iter().any(Option::is_none);
+    let starts: Vec<StartRecord> = starts.into_iter().flatten().collect();
+    if starts.is_empty() {
+        return Err(EstimationError::Interrupted);
+    }
     let final_values: Vec<Option<f64>> = starts
         .iter()
         .map(|s| s.outcome.as_ref().ok().map(|f| f.objective))
@@ -500,6 +510,7 @@ pub(crate) fn estimate_at_weight(
         best_tolerance: tolerance,
         best_index,
         final_values,
+        interrupted,
     };
     let (mut counters, mut warm_up_counters) = (Counters::default(), Counters::default());
     for f in fits() {

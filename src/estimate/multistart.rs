@@ -94,21 +94,25 @@ pub fn start_points(
 }
 
 /// Runs `run` on every start in parallel, calling `progress` with the number of finished starts
-/// each time one finishes; results come back in start order.
+/// each time one finishes; results come back in start order. A start not yet begun when an
+/// interruption is requested (`crate::interrupt`) is skipped: None in its place.
 pub fn run_all<T: Send>(
     starts: &[Vec<f64>],
     run: impl Fn(usize, &[f64]) -> T + Sync,
     progress: &(dyn Fn(usize) + Sync),
-) -> Vec<T> {
+) -> Vec<Option<T>> {
     let finished = std::sync::atomic::AtomicUsize::new(0);
     starts
         .par_iter()
         .enumerate()
         .map(|(i, s)| {
+            if crate::interrupt::requested() {
+                return None;
+            }
             let out = run(i, s);
             let done = finished.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
             progress(done);
-            out
+            Some(out)
         })
         .collect()
 }

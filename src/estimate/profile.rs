@@ -112,6 +112,10 @@ fn profile_one(model: &dyn ResidualModel, config: &EstimationConfig, fit: &Estim
         let mut theta = theta_hat;
         let mut last = centre.minus_two_log_likelihood;
         for _ in 0..MAX_POINTS {
+            if crate::interrupt::requested() {
+                notes.push(format!("the {side} side of {} was stopped by an interruption", q.name));
+                break;
+            }
             let bound = if direction < 0.0 { bounds[0] } else { bounds[1] };
             let at_bound = (bound - theta) * direction <= step;
             theta = if at_bound { bound } else { theta + direction * step };

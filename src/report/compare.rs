@@ -86,6 +86,7 @@ struct Json<'a> {
     log10_evidence_ratio: Option<f64>,
     criterion: &'a str,
     warnings: &'a [String],
+    interrupted: bool,
 }
 
 #[derive(Serialize)]
@@ -118,7 +119,8 @@ fn finite(v: f64) -> Option<f64> {
 }
 
 /// Writes `compare.json`, `report.md` and the overlay plots into `dir`.
-pub fn write(fits: &[FitSummary], c: &Comparison, command: &str, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+/// `interrupted`: what SIGINT left unfinished, when it cut the comparison short (the files say so).
+pub fn write(fits: &[FitSummary], c: &Comparison, command: &str, interrupted: Option<&str>, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     super::create_dir(dir)?;
     let mut written = Vec::new();
     let json = Json {
@@ -150,11 +152,15 @@ pub fn write(fits: &[FitSummary], c: &Comparison, command: &str, dir: &Path) -> 
         log10_evidence_ratio: c.log10_evidence_ratio,
         criterion: c.criterion,
         warnings: &c.warnings,
+        interrupted: interrupted.is_some(),
     };
     written.push(write_text(dir, "compare.json", &serde_json::to_string_pretty(&json)?)?);
 
     let mut md = String::new();
     writeln!(md, "# Model comparison\n")?;
+    if let Some(what) = interrupted {
+        writeln!(md, "**Interrupted:** {what}.\n")?;
+    }
     let names: Vec<String> = fits.iter().map(|f| code(&f.problem)).collect();
     writeln!(md, "Fits compared: {}. Ranked by {}; the Akaike weight is exp(-delta/2) normalised over the fits.\n", names.join(", "), c.criterion)?;
     for w in &c.warnings {

@@ -27,6 +27,7 @@ struct FitJson<'a> {
     stiffness: Stiffness<'a>,
     gradient: &'a str,
     wall_s: Option<f64>,
+    interrupted: bool,
     method: &'a str,
     method_reason: &'a str,
     // Extras.
@@ -292,6 +293,7 @@ pub fn render(s: &FitSummary) -> Result<String, ReportError> {
         stiffness,
         gradient: &s.gradient,
         wall_s: num(s.counters.wall_s),
+        interrupted: s.interrupted.is_some(),
         method: &s.method,
         method_reason: &s.method_reason,
         title: &s.title,

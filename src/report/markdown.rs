@@ -69,6 +69,9 @@ fn or_none(text: String) -> String {
 fn summary(out: &mut String, s: &FitSummary) -> fmt::Result {
     let title = if s.title.is_empty() { &s.problem } else { &s.title };
     writeln!(out, "# {}\n", title.replace('\n', " "))?;
+    if let Some(what) = &s.interrupted {
+        writeln!(out, "**Interrupted:** {}.\n", cell(what))?;
+    }
     let n_obs: usize = s.experiments.iter().map(|e| e.observables.len()).sum();
     writeln!(
         out,

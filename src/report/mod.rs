@@ -94,6 +94,9 @@ pub struct FitSummary {
     /// True values of estimated parameters, from the problem's `[expect]` values (the truth a
     /// synthetic dataset was generated from): drawn in the field-profile plots.
     pub truth: Vec<(String, f64)>,
+    /// What an interruption (SIGINT) left unfinished, when one stopped the fit: the report says
+    /// it first and `fit.json` has `"interrupted": true`.
+    pub interrupted: Option<String>,
 }
 
 /// `[fit] regularization` at the estimate: the penalty beside the data misfit, and how the weight
@@ -372,14 +375,43 @@ pub fn write_fit(summary: &FitSummary, dir: &Path) -> Result<Vec<PathBuf>, Repor
     Ok(written)
 }
 
-/// Creates the output folder `dir` (and its parents).
+/// Creates the output folder `dir` (and its parents), and removes what a killed run left of its
+/// temporary files there (see [`write_atomically`]).
 fn create_dir(dir: &Path) -> Result<(), ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })
+    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })?;
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            let name = entry.file_name();
+            let name = name.to_string_lossy();
+            if name.starts_with('.') && name.contains(TEMPORARY_MARK) {
+                let _ = std::fs::remove_file(entry.path());
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The part of a temporary file's name that says it is one: `.fit.json.ident-tmp.<pid>`.
+const TEMPORARY_MARK: &str = ".ident-tmp.";
+
+/// Writes `contents` as `path`, atomically: into a temporary file in the same folder, then
+/// renamed over `path`. A rename within one file system replaces the name in one step, so a
+/// reader (or a run killed mid-write) sees the previous complete file or the new one, never a
+/// truncated one (SPEC.md "Interruption"). No fsync: the guarantee is against a killed process,
+/// not a power cut, and syncing every plot would cost more than the fit of a small problem.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}{TEMPORARY_MARK}{}", std::process::id()));
+    let written = std::fs::write(&temporary, contents).and_then(|()| std::fs::rename(&temporary, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    written
 }
 
 fn write_text(dir: &Path, name: &str, text: &str) -> Result<PathBuf, ReportError> {
     let path = dir.join(name);
-    std::fs::write(&path, text).map_err(|source| ReportError::Io { path: path.clone(), source })?;
+    write_atomically(&path, text.as_bytes()).map_err(|source| ReportError::Io { path: path.clone(), source })?;
     Ok(path)
 }
 

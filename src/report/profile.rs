@@ -21,6 +21,8 @@ struct Json<'a> {
     /// The rise of -2 ln L that bounds the intervals.
     threshold: f64,
     parameters: Vec<JsonParameter<'a>>,
+    /// Whether SIGINT stopped the profiles (or the fit before them) early.
+    interrupted: bool,
 }
 
 #[derive(Serialize)]
@@ -37,7 +39,14 @@ struct JsonParameter<'a> {
 }
 
 /// Writes `profile.json`, `profile.md` and `profile_<name>.svg` into `dir`.
-pub fn write(summary: &FitSummary, uncertainty: &Uncertainty, profiles: &[ParameterProfile], dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+/// `interrupted`: SIGINT stopped the work early; the files say so.
+pub fn write(
+    summary: &FitSummary,
+    uncertainty: &Uncertainty,
+    profiles: &[ParameterProfile],
+    interrupted: bool,
+    dir: &Path,
+) -> Result<Vec<PathBuf>, ReportError> {
     super::create_dir(dir)?;
     let mut written = Vec::new();
     let mut files = Vec::new();
@@ -78,15 +87,22 @@ pub fn write(summary: &FitSummary, uncertainty: &Uncertainty, profiles: &[Parame
                 notes: &pr.notes,
             })
             .collect(),
+        interrupted,
     };
     written.push(write_text(dir, "profile.json", &serde_json::to_string_pretty(&json)?)?);
-    written.push(write_text(dir, "profile.md", &markdown(summary, profiles, &files)?)?);
+    written.push(write_text(dir, "profile.md", &markdown(summary, profiles, &files, interrupted)?)?);
     Ok(written)
 }
 
-fn markdown(s: &FitSummary, profiles: &[ParameterProfile], files: &[String]) -> Result<String, ReportError> {
+fn markdown(s: &FitSummary, profiles: &[ParameterProfile], files: &[String], interrupted: bool) -> Result<String, ReportError> {
     let mut out = String::new();
     writeln!(out, "# Profile likelihood: {}\n\n{}\n", s.problem, s.title)?;
+    if interrupted {
+        writeln!(
+            out,
+            "**Interrupted:** stopped by SIGINT; the profiles end where they had reached, and an interval side not reached is open.\n"
+        )?;
+    }
     writeln!(
         out,
         "Each parameter held at values stepped away from its estimate, the others fitted again; the \

@@ -52,8 +52,9 @@ pub fn table(s: &FitSummary) -> PolarsResult<DataFrame> {
 pub fn write(s: &FitSummary, path: &Path) -> Result<(), ReportError> {
     let failed = |message: String| ReportError::Table { path: path.to_path_buf(), message };
     let mut df = table(s).map_err(|e| failed(e.to_string()))?;
-    let file = std::fs::File::create(path).map_err(|source| ReportError::Io { path: path.to_path_buf(), source })?;
-    CsvWriter::new(file).include_header(true).finish(&mut df).map_err(|e| failed(e.to_string()))
+    let mut text = Vec::new();
+    CsvWriter::new(&mut text).include_header(true).finish(&mut df).map_err(|e| failed(e.to_string()))?;
+    super::write_atomically(path, &text).map_err(|source| ReportError::Io { path: path.to_path_buf(), source })
 }
 
 #[cfg(test)]

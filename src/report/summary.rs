@@ -186,6 +186,12 @@ pub fn summarise(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
                 .collect(),
             tolerance: est.multistart.best_tolerance,
         },
+        interrupted: est.multistart.interrupted.then(|| {
+            format!(
+                "stopped by SIGINT after {} of {} starts; the estimate is the best of the starts that finished",
+                est.multistart.starts, run.starts
+            )
+        }),
         goodness: Goodness {
             loss: problem.fit.loss.name().to_string(),
             objective: g.objective,

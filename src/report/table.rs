@@ -30,9 +30,9 @@ pub fn write_csv(path: &Path, columns: &[Column]) -> Result<(), TableError> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|source| TableError::Io { path: dir.display().to_string(), source })?;
     }
-    let file = std::fs::File::create(path).map_err(|source| TableError::Io { path: path.display().to_string(), source })?;
-    CsvWriter::new(file).finish(&mut df)?;
-    Ok(())
+    let mut text = Vec::new();
+    CsvWriter::new(&mut text).finish(&mut df)?;
+    super::write_atomically(path, &text).map_err(|source| TableError::Io { path: path.display().to_string(), source })
 }
 
 /// The CSV text of `columns`.
