@@ -31,6 +31,7 @@
 //! Gauss-Newton, the adaptive accuracy of Bock's parameter-estimation codes). A start whose warm-up fails begins the full
 //! phase at its own start point.
 
+pub mod bootstrap;
 pub mod bounded_step;
 pub mod lbfgs;
 pub mod discrepancy;

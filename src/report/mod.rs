@@ -601,6 +601,7 @@ pub(crate) mod tests {
             method_reason: "the default".into(),
             regularization: None,
             truth: vec![],
+            interrupted: None,
         }
     }
 
