@@ -134,6 +134,24 @@ pub fn profile(
     })
 }
 
+/// The parametric bootstrap around the fit of `problem` (see `estimate::bootstrap`): the fit,
+/// then `settings.runs` refits of datasets simulated at the estimate; `progress` is called with
+/// the number of finished starts, then `bootstrap_progress` with the number of refits ended.
+pub fn bootstrap(
+    problem: &Problem,
+    overrides: Overrides,
+    settings: estimate::bootstrap::Settings,
+    progress: &(dyn Fn(usize) + Sync),
+    bootstrap_progress: &(dyn Fn(usize) + Sync),
+) -> Result<(FitRun, estimate::bootstrap::Bootstrap, f64), FitError> {
+    fit_then(problem, overrides, progress, |model, config, estimate| {
+        let clock = Instant::now();
+        let b = estimate::bootstrap::bootstrap(model, config, estimate, settings, bootstrap_progress)?;
+        Ok((b, clock.elapsed().as_secs_f64()))
+    })
+    .map(|(run, (b, wall_s))| (run, b, wall_s))
+}
+
 /// The fit, then `after` with the residual model, the estimator's configuration and the
 /// estimate (the fit's wall time excludes `after`).
 fn fit_then<T>(

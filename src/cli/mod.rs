@@ -1,6 +1,7 @@
 //! The command line: a thin layer that parses arguments, calls the library, and turns every
 //! failure into one line on stderr with exit status 1 (2 for wrong usage, from clap).
 
+mod bootstrap;
 mod check;
 mod compare;
 mod fit;
@@ -39,6 +40,8 @@ enum Command {
     Profile(profile::Args),
     /// Fit several problems (different models of the same data) and rank them by AICc
     Compare(compare::Args),
+    /// Parametric bootstrap: refits of datasets simulated at the estimate, against the Wald intervals
+    Bootstrap(bootstrap::Args),
     /// List the built-in models, or describe one
     Models(models::Args),
 }
@@ -69,6 +72,7 @@ pub fn main() -> ExitCode {
         Command::Check(a) => check::run(a),
         Command::Profile(a) => profile::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Bootstrap(a) => bootstrap::run(a),
         Command::Models(a) => models::run(a),
     };
     match result {

@@ -9,6 +9,7 @@
 //! objective of a failed start, a skipped data cell): the report prints them as "n/a" and
 //! `fit.json` as `null`, never as `NaN`.
 
+pub mod bootstrap;
 mod fit_json;
 pub mod goodness;
 mod markdown;

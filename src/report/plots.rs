@@ -808,3 +808,115 @@ pub fn overlay(o: &Overlay<'_>) -> Result<String, String> {
         legend(&mut chart, corner)
     })
 }
+
+/// One parameter's bootstrap distribution for `ident bootstrap`.
+pub struct BootstrapHistogram<'a> {
+    pub name: &'a str,
+    pub unit: &'a str,
+    /// The refits' estimates, natural units.
+    pub values: &'a [f64],
+    pub estimate: f64,
+    pub wald: [f64; 2],
+    pub percentile: [f64; 2],
+}
+
+/// Histogram of a parameter's refits as a density, with the estimate the datasets were drawn at,
+/// the Wald interval and the bootstrap percentile interval: an asymmetry of the percentile
+/// interval about the estimate that the Wald one lacks shows where the linearisation fails.
+pub fn bootstrap_histogram(h: &BootstrapHistogram<'_>) -> Result<String, String> {
+    let finite: Vec<f64> = h.values.iter().copied().filter(|v| v.is_finite()).collect();
+    let ends = [h.estimate, h.wald[0], h.wald[1], h.percentile[0], h.percentile[1]];
+    let (x0, x1) = span(finite.iter().copied().chain(ends.iter().copied()));
+    let k = bin_count(finite.len());
+    let (lo, hi) = span(finite.iter().copied());
+    let width = (hi - lo) / k as f64;
+    let mut counts = vec![0usize; k];
+    for v in &finite {
+        counts[(((v - lo) / width).floor().max(0.0) as usize).min(k - 1)] += 1;
+    }
+    let n = finite.len().max(1) as f64;
+    let density: Vec<f64> = counts.iter().map(|&c| c as f64 / (n * width)).collect();
+    let top = density.iter().fold(0.0f64, |a, &b| a.max(b)).max(f64::MIN_POSITIVE) * 1.2;
+    let title = format!("{}: {} bootstrap estimates", h.name, finite.len());
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, 0.0..top), (&with_unit(h.name, h.unit), "density"), (4, 3))?;
+        chart
+            .draw_series(density.iter().enumerate().map(|(i, &d)| {
+                let left = lo + i as f64 * width;
+                Rectangle::new([(left, 0.0), (left + width, d)], BLUE_.mix(0.55).filled())
+            }))
+            .map_err(message)?
+            .label("refits")
+            .legend(|(x, y)| Rectangle::new([(x - 8, y - 5), (x + 8, y + 5)], BLUE_.mix(0.55).filled()));
+        let vertical = |x: f64, y: f64| vec![(x, 0.0), (x, y)];
+        chart
+            .draw_series(LineSeries::new(vertical(h.estimate, top), RED_.stroke_width(2)))
+            .map_err(message)?
+            .label("estimate (generating value)")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(2)));
+        for (i, &end) in h.wald.iter().enumerate() {
+            let s = chart.draw_series(LineSeries::new(vertical(end, top * 0.9), ORANGE_.stroke_width(2))).map_err(message)?;
+            if i == 0 {
+                s.label("Wald 95%").legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], ORANGE_.stroke_width(2)));
+            }
+        }
+        for (i, &end) in h.percentile.iter().enumerate() {
+            let s = chart.draw_series(LineSeries::new(vertical(end, top * 0.8), GREEN_.stroke_width(2))).map_err(message)?;
+            if i == 0 {
+                s.label("bootstrap 2.5-97.5%").legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREEN_.stroke_width(2)));
+            }
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
+    })
+}
+
+/// Most parameters a scatter-plot matrix shows: beyond it the cells are too small to read.
+pub const SCATTER_MAX: usize = 6;
+
+/// The pairwise scatter-plot matrix of the refits (parameter `a` against `b` below and above
+/// the diagonal, its name on the diagonal), with the estimate marked: the shape of the joint
+/// distribution the correlation matrix summarises in one number per pair.
+pub fn scatter_matrix(names: &[&str], values: &[Vec<f64>], estimate: &[f64]) -> Result<String, String> {
+    let k = names.len().min(SCATTER_MAX);
+    let cell = 240u32;
+    let size = (cell * k as u32 + 20, cell * k as u32 + 60);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(message)?;
+        let root = root.titled("Bootstrap estimates, pairwise", (FONT, 24)).map_err(message)?;
+        let cells = root.split_evenly((k, k));
+        let spans: Vec<(f64, f64)> = (0..k).map(|j| span(values[j].iter().copied().chain([estimate[j]]))).collect();
+        for (index, area) in cells.iter().enumerate() {
+            let (row, col) = (index / k, index % k);
+            if row == col {
+                area.draw(&Text::new(names[row].to_string(), (cell as i32 / 3, cell as i32 / 2 - 10), (FONT, 20)))
+                    .map_err(message)?;
+                continue;
+            }
+            let (x, y) = (spans[col], spans[row]);
+            let mut chart = ChartBuilder::on(area)
+                .margin(6)
+                .x_label_area_size(if row == k - 1 { 28 } else { 4 })
+                .y_label_area_size(if col == 0 { 56 } else { 4 })
+                .build_cartesian_2d(x.0..x.1, y.0..y.1)
+                .map_err(message)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_labels(if row == k - 1 { 3 } else { 0 })
+                .y_labels(if col == 0 { 3 } else { 0 })
+                .x_label_formatter(&|v| sig(*v, 3))
+                .y_label_formatter(&|v| sig(*v, 3))
+                .label_style((FONT, 12))
+                .draw()
+                .map_err(message)?;
+            chart
+                .draw_series(values[col].iter().zip(&values[row]).map(|(&a, &b)| Circle::new((a, b), 2, BLUE_.mix(0.6).filled())))
+                .map_err(message)?;
+            chart.draw_series(std::iter::once(Cross::new((estimate[col], estimate[row]), 6, RED_.stroke_width(2)))).map_err(message)?;
+        }
+        root.present().map_err(message)?;
+    }
+    Ok(svg)
+}
