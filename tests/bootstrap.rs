@@ -1,0 +1,125 @@
+//! How far the Wald intervals can be trusted, measured against things known independently: the
+//! binomial band of a 95% interval's coverage over noise realisations of a known truth, the
+//! Wald standard errors of a nearly linear problem (ex4), and the skew that a reciprocal
+//! transformation gives a rate's estimate.
+
+mod common;
+
+use common::{Scratch, SOURCE};
+use ident::estimate::bootstrap::Settings;
+use ident::fit::{self, Overrides};
+use ident::report::bootstrap::asymmetry;
+
+/// `rc_circuit` charging from Vc(0) to V0 = 1 V: Vc(t) = 1 + (x0 - 1) exp(-t / (R C)), C fixed
+/// at 1 mF, R and the initial voltage estimated. Nonlinear in R.
+fn rc_template(sigma: f64, r_scale: &str) -> String {
+    format!(
+        r#"name = "rc-coverage"
+[model]
+kind = "rc_circuit"
+[[parameters]]
+name = "R"
+initial = 800.0
+lower = 50.0
+upper = 2e4
+scale = "{r_scale}"
+[[parameters]]
+name = "x0.Vc"
+initial = 0.0
+lower = -1.0
+upper = 1.0
+[[experiments]]
+name = "charge"
+{SOURCE}
+  [[experiments.observables]]
+  output = "Vc"
+  sigma = {sigma}
+[fit]
+starts = 1
+"#
+    )
+}
+
+/// 200 noise realisations (seeds 1..=200) of the rc charge curve at R = 1000 ohm, x0.Vc = 0.2 V,
+/// sigma 0.01 V on 31 samples: the fraction of 95% Wald intervals holding the truth, pooled over
+/// R and x0.Vc (400 trials), must lie within 92-98%, about 2.7 binomial standard errors
+/// (sqrt(0.95 0.05 / 400) = 1.1 points) either side of the nominal 95%. Measured: 96.0% (384
+/// of 400; R 193, x0.Vc 191 of 200), standard error 1.0 point.
+#[test]
+fn wald_intervals_hold_the_truth_95_percent_of_the_time() {
+    let scratch = Scratch::new("coverage");
+    let template = rc_template(0.01, "log");
+    let truth = [("R", 1000.0), ("x0.Vc", 0.2)];
+    let mut held = [0usize; 2];
+    let realisations = 200;
+    for seed in 1..=realisations {
+        let problem = common::synthesize(&scratch, "rc", &template, "times = { stop = 3.0, step = 0.1 }", &truth, &[], seed);
+        let run = common::fit_with(&problem, 1);
+        for (k, (name, value)) in truth.iter().enumerate() {
+            let u = common::parameter(&run, name);
+            held[k] += (u.ci95[0] <= *value && *value <= u.ci95[1]) as usize;
+        }
+    }
+    let coverage = (held[0] + held[1]) as f64 / (2 * realisations) as f64;
+    eprintln!("Wald coverage of the truth: {coverage} (R {}, x0.Vc {} of {realisations})", held[0], held[1]);
+    assert!((0.92..=0.98).contains(&coverage), "coverage {coverage}, held {held:?}");
+}
+
+/// ex4 (DC motor drive, Km and R from 301 samples): nearly linear in its parameters at its noise
+/// level, so the bootstrap SDs are the Wald SEs up to the Monte Carlo error of an SD from 200
+/// refits (relative SE 1/sqrt(2 * 199) = 5%): within 15%, three of those. The pooled coverage
+/// of the refits' Wald intervals must be inside its binomial band, and the run reproducible for a
+/// given seed. Measured (seed 1): SD/SE 0.984 (Km), 0.993 (R); coverage 95.0% +- 1.1.
+#[test]
+fn bootstrap_of_ex4_agrees_with_the_wald_standard_errors() {
+    let problem = common::shipped("ex4");
+    let settings = Settings::new(200, 1).expect("valid");
+    let clock = std::time::Instant::now();
+    let (run, b, wall_s) = fit::bootstrap(&problem, Overrides::default(), settings, &common::quiet, &common::quiet).expect("bootstraps");
+    eprintln!("ex4 bootstrap: fit {:.2} s, 200 refits {wall_s:.2} s, total {:.2} s", run.wall_s, clock.elapsed().as_secs_f64());
+    assert_eq!((b.finished, b.failed, b.interrupted), (200, 0, false));
+    for p in &b.parameters {
+        let ratio = p.sd / p.std_error;
+        eprintln!("  {}: SD/SE {ratio:.3}, bias {:.3e} ({:.3} SE), Wald coverage {}", p.name, p.bias, p.bias / p.std_error, p.coverage);
+        assert!((ratio - 1.0).abs() < 0.15, "{}: bootstrap SD {} against Wald SE {}", p.name, p.sd, p.std_error);
+        // The bias of a nearly linear fit is far below its SE; 4 SE/sqrt(200) is the Monte Carlo
+        // error of the mean.
+        assert!(p.bias.abs() < 4.0 * p.std_error / 200f64.sqrt(), "{}: bias {}", p.name, p.bias);
+    }
+    let c = b.coverage;
+    eprintln!("  coverage {} +- {} over {} trials, band {:?}", c.fraction, c.std_error, c.trials, c.band);
+    assert!(c.inside_band(), "{c:?}");
+    let again = fit::bootstrap(&problem, Overrides::default(), settings, &common::quiet, &common::quiet).expect("bootstraps").1;
+    let estimates = |b: &ident::estimate::bootstrap::Bootstrap| b.refits.iter().map(|(_, r)| r.p.clone()).collect::<Vec<_>>();
+    assert_eq!(estimates(&b), estimates(&again), "the same seed gives the same refits");
+}
+
+/// A problem nonlinear in its parameter: the start of the charge curve, Vc = 1 - exp(-t/(R C))
+/// for t up to 0.2 R C (21 samples, sigma 0.07 V, R = 1000 ohm on a linear scale, x0.Vc fixed
+/// at 0). There Vc is close to k t with the rate k = 1/(R C) (the quadratic term is at most 10%
+/// of it), so the data fix k about linearly and symmetrically, and R = 1/(k C) inherits the
+/// reciprocal's skew: a longer upper tail. With relative half-width h = 1.96 SE/R (the same for
+/// k and R to first order), k's symmetric interval maps to an R interval of asymmetry
+/// (1 + h)/(1 - h), while the Wald interval on the linear scale is symmetric (asymmetry 1). The
+/// bootstrap percentile interval must show the skew: its excess over 1 between half and 1.5
+/// times the reciprocal's. Measured (data seed 4, 400 refits, seed 2): R = 918 ohm, h = 0.278,
+/// predicted 1.77, bootstrap 1.88.
+#[test]
+fn bootstrap_interval_is_skewed_where_wald_is_symmetric() {
+    let scratch = Scratch::new("skew");
+    let template = rc_template(0.07, "lin").replace(
+        "[[parameters]]\nname = \"x0.Vc\"\ninitial = 0.0\nlower = -1.0\nupper = 1.0\n",
+        "",
+    );
+    let problem = common::synthesize(&scratch, "rc", &template, "times = { stop = 0.2, step = 0.01 }", &[("R", 1000.0)], &[], 4);
+    let settings = Settings::new(400, 2).expect("valid");
+    let (_, b, _) = fit::bootstrap(&problem, Overrides::default(), settings, &common::quiet, &common::quiet).expect("bootstraps");
+    let p = &b.parameters[0];
+    let wald = asymmetry(p.estimate, p.ci95);
+    let boot = asymmetry(p.estimate, p.percentile95);
+    let h = 1.959964 * p.std_error / p.estimate;
+    let predicted = (1.0 + h) / (1.0 - h);
+    eprintln!("R = {}: h {h:.3}, Wald asymmetry {wald:.3}, bootstrap {boot:.3}, reciprocal predicts {predicted:.3}", p.estimate);
+    assert!((wald - 1.0).abs() < 1e-9, "a linear-scale Wald interval is symmetric: {wald}");
+    assert!(boot - 1.0 > 0.5 * (predicted - 1.0) && boot - 1.0 < 1.5 * (predicted - 1.0), "bootstrap asymmetry {boot}, predicted {predicted}");
+}
