@@ -89,9 +89,11 @@ fn bootstrap_of_ex4_agrees_with_the_wald_standard_errors() {
     let c = b.coverage;
     eprintln!("  coverage {} +- {} over {} trials, band {:?}", c.fraction, c.std_error, c.trials, c.band);
     assert!(c.inside_band(), "{c:?}");
-    let again = fit::bootstrap(&problem, Overrides::default(), settings, &common::quiet, &common::quiet).expect("bootstraps").1;
+    // The same seed on one thread gives the same refits, bit for bit.
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool");
+    let again = pool.install(|| fit::bootstrap(&problem, Overrides::default(), settings, &common::quiet, &common::quiet)).expect("bootstraps").1;
     let estimates = |b: &ident::estimate::bootstrap::Bootstrap| b.refits.iter().map(|(_, r)| r.p.clone()).collect::<Vec<_>>();
-    assert_eq!(estimates(&b), estimates(&again), "the same seed gives the same refits");
+    assert_eq!(estimates(&b), estimates(&again), "the same seed gives the same refits whatever the thread count");
 }
 
 /// A problem nonlinear in its parameter: the start of the charge curve, Vc = 1 - exp(-t/(R C))

@@ -860,3 +860,69 @@ fn compare_ranks_models_by_aicc_and_reports_the_evidence() {
     let (w0, w1) = (get(0, "akaike_weight"), get(1, "akaike_weight"));
     assert!((w0 + w1 - 1.0).abs() < 1e-12 && (w0 / w1 - ratio).abs() < 1e-9 * ratio);
 }
+
+// ---- ident bootstrap ----
+
+/// bootstrap.json has SPEC.md's fields with the types it gives them, the refits' figures are
+/// consistent with each other (the percentile interval inside the refits' range, the coverage a
+/// fraction with its binomial SE), and a second run with the same seed writes the same numbers.
+#[test]
+fn bootstrap_json_has_the_contract_shape_and_is_reproducible() {
+    let scratch = Scratch::new("bootstrap-cli");
+    let problem = repo().join("problems/ex4.toml");
+    let problem = problem.to_str().expect("utf-8 path");
+    let run = ident(&scratch.0, &["bootstrap", problem, "--runs", "12", "--seed", "5", "--out", "bs", "--quiet"]);
+    assert_success(&run);
+    let text = scratch.read("bs/bootstrap.json");
+    let b: Value = serde_json::from_str(&text).expect("valid JSON");
+    assert_eq!(b["problem"], "ex4");
+    assert_eq!(b["runs"], 12);
+    assert_eq!(b["seed"], 5);
+    assert_eq!(b["failed"], 0);
+    assert_eq!(b["interrupted"], false);
+    let params = b["parameters"].as_array().expect("parameters");
+    let names: Vec<&str> = params.iter().filter_map(|p| p["name"].as_str()).collect();
+    assert_eq!(names, ["Km", "R"]);
+    for p in params {
+        for key in ["estimate", "std_error", "boot_mean", "boot_sd"] {
+            assert!(p[key].as_f64().is_some_and(f64::is_finite), "{key}: {p}");
+        }
+        for key in ["ci95", "boot_ci95"] {
+            let ends: Vec<f64> = p[key].as_array().expect(key).iter().filter_map(Value::as_f64).collect();
+            assert!(ends.len() == 2 && ends[0] < ends[1], "{key}: {p}");
+        }
+        let est = p["estimate"].as_f64().unwrap_or(f64::NAN);
+        let ci = p["ci95"].as_array().expect("ci95");
+        assert!(ci[0].as_f64().is_some_and(|lo| lo < est) && ci[1].as_f64().is_some_and(|hi| hi > est));
+    }
+    let corr = b["correlation"].as_array().expect("correlation");
+    assert_eq!(corr.len(), 2);
+    assert_eq!(corr[0][0], 1.0);
+    assert_eq!(corr[0][1], corr[1][0]);
+    let c = b["wald_coverage"].as_f64().expect("coverage");
+    let se = b["wald_coverage_se"].as_f64().expect("its SE");
+    assert!((0.0..=1.0).contains(&c));
+    assert!((se - (c * (1.0 - c) / 24.0).sqrt()).abs() < 1e-12, "binomial SE over 12 refits x 2 parameters");
+    let md = scratch.read("bs/bootstrap.md");
+    assert!(md.contains("Coverage of the Wald intervals"));
+    for link in ["bootstrap_scatter.svg", "bootstrap_Km.svg", "bootstrap_R.svg"] {
+        assert!(md.contains(link) && scratch.path(&format!("bs/{link}")).exists(), "{link}");
+    }
+    let again = ident(&scratch.0, &["bootstrap", problem, "--runs", "12", "--seed", "5", "--out", "bs2", "--quiet"]);
+    assert_success(&again);
+    let strip = |v: &mut Value| {
+        v["wall_s"] = Value::Null;
+        v["fit_wall_s"] = Value::Null;
+    };
+    let (mut a, mut b2): (Value, Value) = (b.clone(), serde_json::from_str(&scratch.read("bs2/bootstrap.json")).expect("json"));
+    strip(&mut a);
+    strip(&mut b2);
+    assert_eq!(a, b2, "the same seed gives the same bootstrap");
+}
+
+#[test]
+fn bootstrap_rejects_too_few_runs_as_usage() {
+    let scratch = Scratch::new("bootstrap-usage");
+    let problem = repo().join("problems/ex4.toml");
+    assert_usage_error(&ident(&scratch.0, &["bootstrap", problem.to_str().expect("utf-8"), "--runs", "1"]));
+}
