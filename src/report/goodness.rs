@@ -71,6 +71,34 @@ pub fn ljung_box(residuals: &[f64]) -> Option<Whiteness> {
     Some(Whiteness { lags, q, p_value, white: p_value >= 0.05 })
 }
 
+/// Lags of the residual autocorrelation plot, as MATLAB's `resid` shows by default.
+pub const ACF_LAGS: usize = 25;
+/// The two-sided 99% normal quantile: the band +-2.576/sqrt(n) that the sample autocorrelation of
+/// n white residuals stays inside at each lag 99% of the time (Bartlett 1946; MATLAB's `resid`).
+pub const ACF_Z99: f64 = 2.575_829_303_548_901;
+
+/// The sample autocorrelation rho_0 = 1, rho_1, ..., rho_max_lag of the finite residuals in
+/// time order (biased estimator: each lag's sum over n, so the sequence is positive definite, as
+/// in Ljung-Box above), with their count n. None for fewer than two residuals or a constant series;
+/// lags beyond n - 1 are left out.
+pub fn autocorrelation(residuals: &[f64], max_lag: usize) -> Option<(Vec<f64>, usize)> {
+    let r: Vec<f64> = residuals.iter().copied().filter(|v| v.is_finite()).collect();
+    let n = r.len();
+    if n < 2 {
+        return None;
+    }
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let centred: Vec<f64> = r.iter().map(|v| v - mean).collect();
+    let c0: f64 = centred.iter().map(|v| v * v).sum();
+    if !(c0 > 0.0) {
+        return None;
+    }
+    let rho = (0..=max_lag.min(n - 1))
+        .map(|k| centred[k..].iter().zip(&centred).map(|(a, b)| a * b).sum::<f64>() / c0)
+        .collect();
+    Some((rho, n))
+}
+
 /// P(X > x) for X chi-square with k degrees of freedom: the regularised upper incomplete gamma
 /// function Q(k/2, x/2), by its series below a + 1 and its continued fraction above (Press et
 /// al., "Numerical Recipes", 3rd ed., section 6.2), to about 1e-14.
@@ -152,6 +180,23 @@ fn used<'a>(data: &'a [f64], model: &'a [f64]) -> impl Iterator<Item = (f64, f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn autocorrelation_of_known_series() {
+        // Alternating +-1: rho_k = (-1)^k (n - k) / n exactly (mean 0, each lag's n - k products
+        // are all (-1)^k).
+        let alt: Vec<f64> = (0..10).map(|i| if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
+        let (rho, n) = autocorrelation(&alt, 25).expect("defined");
+        assert_eq!((n, rho.len()), (10, 10));
+        for (k, r) in rho.iter().enumerate() {
+            let expected = if k % 2 == 0 { 1.0 } else { -1.0 } * (10 - k) as f64 / 10.0;
+            assert!((r - expected).abs() < 1e-12, "lag {k}: {r}");
+        }
+        // Skipped cells are left out; a constant series has no autocorrelation.
+        let with_gap = [1.0, f64::NAN, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0];
+        assert_eq!(autocorrelation(&with_gap, 3).map(|r| r.0), autocorrelation(&alt, 3).map(|r| r.0));
+        assert!(autocorrelation(&[2.0; 8], 5).is_none());
+    }
     use rand::rngs::StdRng;
     use rand::SeedableRng;
     use rand_distr::{Distribution, Normal};

@@ -23,7 +23,7 @@ pub fn render(s: &FitSummary, plots: &Plots) -> Result<String, ReportError> {
     multistart(&mut out, s, plots)?;
     fits(&mut out, s, plots)?;
     distributions(&mut out, s, plots)?;
-    goodness(&mut out, s)?;
+    goodness(&mut out, s, plots)?;
     counters(&mut out, s)?;
     reproduce(&mut out, s)?;
     Ok(out)
@@ -466,7 +466,7 @@ fn regularization(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Resul
     Ok(())
 }
 
-fn goodness(out: &mut String, s: &FitSummary) -> fmt::Result {
+fn goodness(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Result {
     writeln!(out, "## Goodness of fit\n")?;
     let g = &s.goodness;
     table(
@@ -519,7 +519,38 @@ fn goodness(out: &mut String, s: &FitSummary) -> fmt::Result {
         "Ljung-Box: the residuals' autocorrelation up to min(20, n/5) lags against chi-square; \
          p < 0.05 says the residuals are correlated in time (structure the model misses), and then \
          the standard errors above, which assume independent noise, are too small.\n"
-    )
+    )?;
+    residual_correlation(out, s, plots)
+}
+
+/// The autocorrelation plots, one per observable, after the Ljung-Box table that sums them up.
+fn residual_correlation(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt::Result {
+    let mut files = Vec::new();
+    for (e, exp) in s.experiments.iter().enumerate() {
+        for (o, obs) in exp.observables.iter().enumerate() {
+            if let Some(file) = plots.file(&Kind::Autocorrelation { experiment: e, observable: o }) {
+                files.push((format!("{}: {} residual autocorrelation", exp.name, obs.output), file));
+            }
+        }
+    }
+    if files.is_empty() {
+        return Ok(());
+    }
+    writeln!(out, "### Residual autocorrelation
+")?;
+    writeln!(
+        out,
+        "The weighted residuals' sample autocorrelation at lags 0 to {} (in samples), with the band \
+         ±2.576/√n that white residuals stay inside at each lag 99% of the time, as MATLAB's `resid`; \
+         stems outside it (red) are correlation the model leaves in the residuals. The cross-correlation \
+         of residuals with measured inputs, `resid`'s second panel, will come with models that have \
+         measured inputs: the built-in models are driven by inputs given in closed form.\n",
+        super::goodness::ACF_LAGS
+    )?;
+    for (alt, file) in files {
+        image(out, &alt, file)?;
+    }
+    Ok(())
 }
 
 fn counters(out: &mut String, s: &FitSummary) -> fmt::Result {

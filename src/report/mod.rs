@@ -719,8 +719,9 @@ pub(crate) mod tests {
         for name in ["fit.json", "report.md", "residuals.csv", "waterfall.svg", "histogram_v.svg", "histogram_i.svg"] {
             assert!(names.iter().any(|n| n == name), "{name} missing from {names:?}");
         }
-        // 2 experiments x 2 observables x (fit + residuals) + 2 histograms + the waterfall.
-        assert_eq!(names.iter().filter(|n| n.ends_with(".svg")).count(), 11);
+        // 2 experiments x 2 observables x (fit + residuals + autocorrelation) + 2 histograms +
+        // the waterfall.
+        assert_eq!(names.iter().filter(|n| n.ends_with(".svg")).count(), 15);
         for f in &files {
             assert!(f.is_file(), "{} was not written", f.display());
         }
@@ -728,11 +729,17 @@ pub(crate) mod tests {
         // report.md links only SVGs that exist, and every one of them parses.
         let md = std::fs::read_to_string(dir.join("report.md")).expect("report.md");
         let links = markdown::tests::image_links(&md);
-        assert_eq!(links.len(), 11, "{links:?}");
+        assert_eq!(links.len(), 15, "{links:?}");
         for link in &links {
             let svg = std::fs::read_to_string(dir.join(link)).unwrap_or_else(|e| panic!("{link}: {e}"));
             assert_eq!(check_xml(&svg).as_deref(), Ok("svg"), "{link}");
         }
+
+        // The autocorrelation of step's 5 residuals of v: stems at lags 0..4 and the 99% band
+        // 2.576/sqrt(5) = 1.152.
+        let acf = std::fs::read_to_string(dir.join("acf_step_v.svg")).expect("acf plot");
+        assert!(acf.contains("±1.15"), "the band's label");
+        assert_eq!(acf.matches("<circle").count(), 5 + 1);
 
         // The skipped cell is no point of the fit plot: 4 data points plus the legend's marker.
         let svg = std::fs::read_to_string(dir.join("fit_ramp_2_i.svg")).expect("fit plot of ramp 2, i");

@@ -28,6 +28,8 @@ const GREY_: RGBColor = RGBColor(120, 120, 120);
 pub enum Kind {
     Fit { experiment: usize, observable: usize },
     Residuals { experiment: usize, observable: usize },
+    /// The residuals' sample autocorrelation against lag, with the 99% band of white noise.
+    Autocorrelation { experiment: usize, observable: usize },
     Histogram { output: String },
     Waterfall,
     /// The data misfit against the regularisation weight over the search's trials.
@@ -60,7 +62,8 @@ impl Plots {
 }
 
 /// Which plots the summary calls for, in the report's order: the waterfall when at least one start
-/// finished, a fit and a residual plot per observable, a histogram per output with a residual.
+/// finished, a fit and a residual plot per observable, a histogram per output with a residual,
+/// a residual autocorrelation plot per observable.
 pub fn plan(s: &FitSummary) -> Plots {
     let mut names = FileNames::default();
     let mut items = Vec::new();
@@ -84,6 +87,19 @@ pub fn plan(s: &FitSummary) -> Plots {
         if !pooled_residuals(s, &output).is_empty() {
             let file = names.unique(&format!("histogram_{}", safe(&output)));
             items.push(Plot { file, kind: Kind::Histogram { output } });
+        }
+    }
+    // After the histograms: the report shows them with the goodness of fit, after the residual
+    // distributions.
+    for (e, exp) in s.experiments.iter().enumerate() {
+        for (o, obs) in exp.observables.iter().enumerate() {
+            if super::goodness::autocorrelation(&obs.residuals, 1).is_some() {
+                let stem = format!("{}_{}", safe(&exp.name), safe(&obs.output));
+                items.push(Plot {
+                    file: names.unique(&format!("acf_{stem}")),
+                    kind: Kind::Autocorrelation { experiment: e, observable: o },
+                });
+            }
         }
     }
     if let Some(r) = &s.regularization {
@@ -156,6 +172,7 @@ pub fn render(s: &FitSummary, plot: &Plot) -> Result<String, ReportError> {
     let drawn = match &plot.kind {
         Kind::Fit { experiment, observable } => fit(s, *experiment, *observable),
         Kind::Residuals { experiment, observable } => residuals(s, *experiment, *observable),
+        Kind::Autocorrelation { experiment, observable } => autocorrelation(s, *experiment, *observable),
         Kind::Histogram { output } => histogram(s, output),
         Kind::Waterfall => waterfall(s),
         Kind::Discrepancy => discrepancy(s),
@@ -344,6 +361,45 @@ fn residuals(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
             .label("weighted residual")
             .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
         legend(&mut chart, corner)
+    })
+}
+
+/// The sample autocorrelation of an observable's weighted residuals at lags 0..25 as stems, with
+/// the band +-2.576/sqrt(n) that white residuals stay inside at each lag 99% of the time (as
+/// MATLAB's `resid`): stems outside it say the residuals carry structure the model misses.
+fn autocorrelation(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
+    use super::goodness::{autocorrelation, ACF_LAGS, ACF_Z99};
+    let (exp, obs) = observable(s, e, o)?;
+    let (rho, n) = autocorrelation(&obs.residuals, ACF_LAGS).ok_or("fewer than two residuals, or constant ones")?;
+    let band = ACF_Z99 / (n as f64).sqrt();
+    let lags = (rho.len() - 1) as f64;
+    let (x0, x1) = (-0.5, lags + 0.5);
+    let low = rho.iter().fold(-band, |m, &r| m.min(r)).min(-0.2) * 1.1;
+    let (y0, y1) = (low, 1.1);
+    let title = format!("{}: {}, residual autocorrelation (n = {n})", exp.name, obs.output);
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, y0..y1), ("lag (samples)", "autocorrelation"), (2, 2))?;
+        chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
+        for sign in [1.0, -1.0] {
+            let series = chart
+                .draw_series(LineSeries::new([(x0, sign * band), (x1, sign * band)], RED_.stroke_width(1)))
+                .map_err(message)?;
+            if sign > 0.0 {
+                series
+                    .label(format!("±2.576/√n = ±{}: 99% band of white noise", sig(band, 3)))
+                    .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(1)));
+            }
+        }
+        for (k, &r) in rho.iter().enumerate() {
+            let colour = if k > 0 && r.abs() > band { RED_ } else { BLUE_ };
+            chart.draw_series(LineSeries::new([(k as f64, 0.0), (k as f64, r)], colour.stroke_width(3))).map_err(message)?;
+        }
+        chart
+            .draw_series(rho.iter().enumerate().map(|(k, &r)| Circle::new((k as f64, r), 3, BLUE_.filled())))
+            .map_err(message)?
+            .label("autocorrelation")
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
 }
 
