@@ -313,6 +313,14 @@ fn models_nozzle_shows_states_parameters_options_outputs_with_units() {
     assert!(outer.contains("\"fixed\"") && outer.contains("\"radiation\""), "{outer}");
     let conductivity = row(&options, "conductivity");
     assert!(conductivity.contains("\"per_layer\"") && conductivity.contains("\"per_cell\""), "{conductivity}");
+    // What each option does, derived from the builds (MODELS.md section 3: radiation brings the
+    // emissivity and view factor and an outer surface temperature found from the radiation
+    // balance; per-cell conductivities replace the layer ones).
+    let effects = section(text, "option effects");
+    let effect = |setting: &str| effects.iter().find(|l| l.trim_start().starts_with(setting)).unwrap_or_else(|| panic!("no {setting} in {effects:#?}"));
+    assert!(effect("outer = \"radiation\"").contains("adds parameters eps, Fv") && effect("outer").contains("changes outputs Ts"));
+    assert!(effect("conductivity = \"per_cell\"").contains("replaces parameters k2, k4 by k2_1..k2_n, k4_1..k4_n"));
+    assert!(effect("nodes = n").contains("T2_1..T2_n"));
     let outputs = section(text, "outputs");
     for (name, unit) in [("T1", "[K]"), ("T2", "[K]"), ("T3", "[K]"), ("T4", "[K]"), ("T5", "[K]"), ("q_in", "[W]"), ("q_out", "[W]"), ("Ts", "[K]")] {
         assert!(row(&outputs, name).contains(unit), "{name}");

@@ -20,12 +20,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 println!("{kind:<16} {}", info.title);
             }
         }
-        Some(name) => print!("{}", describe(&model::describe(&name)?)),
+        Some(name) => {
+            let info = model::describe(&name)?;
+            let effects = model::option_effects::option_effects(&name)?;
+            print!("{}", describe(&info, &effects));
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn describe(info: &ModelInfo) -> String {
+fn describe(info: &ModelInfo, effects: &[model::option_effects::OptionEffect]) -> String {
     let mut s = format!("{}: {}\n", info.kind, info.title);
     let table = |s: &mut String, heading: &str, rows: &[Quantity], with_default: bool| {
         if rows.is_empty() {
@@ -48,6 +52,10 @@ fn describe(info: &ModelInfo) -> String {
                 OptionKind::Integer { min } => format!("integer >= {min}"),
             };
             s.push_str(&format!("  {:<12} {:<12} {:<24} {}\n", o.name, o.default.to_string(), values, o.description));
+        }
+        s.push_str("\noption effects (against the defaults; n: any node count):\n");
+        for e in effects {
+            s.push_str(&format!("  {:<26} {}\n", e.setting, e.describe()));
         }
     }
     s.push_str("\noutputs (every state is an output too):\n");

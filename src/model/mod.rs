@@ -10,6 +10,7 @@
 //!   products and Jacobians from them by seeding dual numbers (forward-mode AD).
 
 mod catalogue;
+pub mod option_effects;
 pub mod reverse;
 pub mod dc_motor;
 pub mod dc_motor_drive;
