@@ -125,3 +125,46 @@ fn bootstrap_interval_is_skewed_where_wald_is_symmetric() {
     assert!((wald - 1.0).abs() < 1e-9, "a linear-scale Wald interval is symmetric: {wald}");
     assert!(boot - 1.0 > 0.5 * (predicted - 1.0) && boot - 1.0 < 1.5 * (predicted - 1.0), "bootstrap asymmetry {boot}, predicted {predicted}");
 }
+
+/// The noise models of the other losses: with sigma "estimate" (l2) the datasets get the
+/// estimated noise level, and with l1 Laplace noise of scale sigma. The rc charge curve of the
+/// coverage test, 400 refits each. With an estimated sigma the bootstrap SDs match the Wald SEs
+/// within 20%: the Monte Carlo error of an SD from 400 refits is 3.5%, and the estimated noise
+/// level's own spread (relative SE 1/sqrt(2 * 31) = 13% from 31 samples) enters the refits but
+/// not the Wald SE at the one estimate. With l1 the Wald SE is the asymptotic least-absolute-
+/// deviation covariance, which finite samples approach from above: on 31 samples the refits
+/// spread wider than it (SD/SE above 1, below 1.5), on 301 samples within 20% of it, and closer
+/// than on 31. Measured: estimated sigma SD/SE 0.997 (R), 0.986 (x0.Vc), coverage 94.1% +- 0.8;
+/// l1 on 31 samples 1.21, 1.29, coverage 87.8% +- 1.2 (the Wald intervals under-cover); l1 on
+/// 301 samples 1.09, 1.08, coverage 92.4% +- 0.9.
+#[test]
+fn bootstrap_with_an_estimated_sigma_and_with_the_laplace_loss() {
+    let scratch = Scratch::new("noise-models");
+    let truth = [("R", 1000.0), ("x0.Vc", 0.2)];
+    let grid = "times = { stop = 3.0, step = 0.1 }";
+    let estimated = rc_template(0.01, "log").replace("sigma = 0.01", "sigma = \"estimate\"");
+    let l1 = rc_template(0.01, "log").replace("[fit]\n", "[fit]\nloss = \"l1\"\n");
+    let mut l1_ratios = Vec::new();
+    for (name, template, grid) in [("estimated-sigma", estimated, grid), ("l1", l1.clone(), grid), ("l1-301", l1, "times = { stop = 3.0, step = 0.01 }")] {
+        let problem = common::synthesize(&scratch, name, &template, grid, &truth, &[("Vc", 0.01)], 3);
+        let (_, b, _) = fit::bootstrap(&problem, Overrides::default(), Settings::new(400, 7).expect("valid"), &common::quiet, &common::quiet)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(b.noise.name(), if name.starts_with("l1") { "Laplace" } else { "Gaussian" });
+        assert_eq!(b.failed, 0, "{name}: {:?}", b.failures.first());
+        for p in &b.parameters {
+            let ratio = p.sd / p.std_error;
+            eprintln!("{name} {}: SD/SE {ratio:.3}, coverage {}", p.name, p.coverage);
+            if name == "l1" {
+                assert!(ratio > 1.0 && ratio < 1.5, "{name} {}: SD/SE {ratio}", p.name);
+                l1_ratios.push(ratio);
+            } else {
+                assert!((ratio - 1.0).abs() < 0.2, "{name} {}: bootstrap SD {} against Wald SE {}", p.name, p.sd, p.std_error);
+            }
+            if name == "l1-301" {
+                let k = b.parameters.iter().position(|q| q.name == p.name).unwrap_or(0);
+                assert!(ratio < l1_ratios[k], "{}: SD/SE {ratio} on 301 samples against {} on 31", p.name, l1_ratios[k]);
+            }
+        }
+        eprintln!("{name}: pooled coverage {} +- {}", b.coverage.fraction, b.coverage.std_error);
+    }
+}
