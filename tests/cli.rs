@@ -313,6 +313,14 @@ fn models_nozzle_shows_states_parameters_options_outputs_with_units() {
     assert!(outer.contains("\"fixed\"") && outer.contains("\"radiation\""), "{outer}");
     let conductivity = row(&options, "conductivity");
     assert!(conductivity.contains("\"per_layer\"") && conductivity.contains("\"per_cell\""), "{conductivity}");
+    // What each option does, derived from the builds (MODELS.md section 3: radiation brings the
+    // emissivity and view factor and an outer surface temperature found from the radiation
+    // balance; per-cell conductivities replace the layer ones).
+    let effects = section(text, "option effects");
+    let effect = |setting: &str| effects.iter().find(|l| l.trim_start().starts_with(setting)).unwrap_or_else(|| panic!("no {setting} in {effects:#?}"));
+    assert!(effect("outer = \"radiation\"").contains("adds parameters eps, Fv") && effect("outer").contains("changes outputs Ts"));
+    assert!(effect("conductivity = \"per_cell\"").contains("replaces parameters k2, k4 by k2_1..k2_n, k4_1..k4_n"));
+    assert!(effect("nodes = n").contains("T2_1..T2_n"));
     let outputs = section(text, "outputs");
     for (name, unit) in [("T1", "[K]"), ("T2", "[K]"), ("T3", "[K]"), ("T4", "[K]"), ("T5", "[K]"), ("q_in", "[W]"), ("q_out", "[W]"), ("Ts", "[K]")] {
         assert!(row(&outputs, name).contains(unit), "{name}");
@@ -859,4 +867,70 @@ fn compare_ranks_models_by_aicc_and_reports_the_evidence() {
     assert!((ratio - (0.5 * delta).exp()).abs() < 1e-9 * ratio, "{ratio}");
     let (w0, w1) = (get(0, "akaike_weight"), get(1, "akaike_weight"));
     assert!((w0 + w1 - 1.0).abs() < 1e-12 && (w0 / w1 - ratio).abs() < 1e-9 * ratio);
+}
+
+// ---- ident bootstrap ----
+
+/// bootstrap.json has SPEC.md's fields with the types it gives them, the refits' figures are
+/// consistent with each other (the percentile interval inside the refits' range, the coverage a
+/// fraction with its binomial SE), and a second run with the same seed writes the same numbers.
+#[test]
+fn bootstrap_json_has_the_contract_shape_and_is_reproducible() {
+    let scratch = Scratch::new("bootstrap-cli");
+    let problem = repo().join("problems/ex4.toml");
+    let problem = problem.to_str().expect("utf-8 path");
+    let run = ident(&scratch.0, &["bootstrap", problem, "--runs", "12", "--seed", "5", "--out", "bs", "--quiet"]);
+    assert_success(&run);
+    let text = scratch.read("bs/bootstrap.json");
+    let b: Value = serde_json::from_str(&text).expect("valid JSON");
+    assert_eq!(b["problem"], "ex4");
+    assert_eq!(b["runs"], 12);
+    assert_eq!(b["seed"], 5);
+    assert_eq!(b["failed"], 0);
+    assert_eq!(b["interrupted"], false);
+    let params = b["parameters"].as_array().expect("parameters");
+    let names: Vec<&str> = params.iter().filter_map(|p| p["name"].as_str()).collect();
+    assert_eq!(names, ["Km", "R"]);
+    for p in params {
+        for key in ["estimate", "std_error", "boot_mean", "boot_sd"] {
+            assert!(p[key].as_f64().is_some_and(f64::is_finite), "{key}: {p}");
+        }
+        for key in ["ci95", "boot_ci95"] {
+            let ends: Vec<f64> = p[key].as_array().expect(key).iter().filter_map(Value::as_f64).collect();
+            assert!(ends.len() == 2 && ends[0] < ends[1], "{key}: {p}");
+        }
+        let est = p["estimate"].as_f64().unwrap_or(f64::NAN);
+        let ci = p["ci95"].as_array().expect("ci95");
+        assert!(ci[0].as_f64().is_some_and(|lo| lo < est) && ci[1].as_f64().is_some_and(|hi| hi > est));
+    }
+    let corr = b["correlation"].as_array().expect("correlation");
+    assert_eq!(corr.len(), 2);
+    assert_eq!(corr[0][0], 1.0);
+    assert_eq!(corr[0][1], corr[1][0]);
+    let c = b["wald_coverage"].as_f64().expect("coverage");
+    let se = b["wald_coverage_se"].as_f64().expect("its SE");
+    assert!((0.0..=1.0).contains(&c));
+    assert!((se - (c * (1.0 - c) / 24.0).sqrt()).abs() < 1e-12, "binomial SE over 12 refits x 2 parameters");
+    let md = scratch.read("bs/bootstrap.md");
+    assert!(md.contains("Coverage of the Wald intervals"));
+    for link in ["bootstrap_scatter.svg", "bootstrap_Km.svg", "bootstrap_R.svg"] {
+        assert!(md.contains(link) && scratch.path(&format!("bs/{link}")).exists(), "{link}");
+    }
+    let again = ident(&scratch.0, &["bootstrap", problem, "--runs", "12", "--seed", "5", "--out", "bs2", "--quiet"]);
+    assert_success(&again);
+    let strip = |v: &mut Value| {
+        v["wall_s"] = Value::Null;
+        v["fit_wall_s"] = Value::Null;
+    };
+    let (mut a, mut b2): (Value, Value) = (b.clone(), serde_json::from_str(&scratch.read("bs2/bootstrap.json")).expect("json"));
+    strip(&mut a);
+    strip(&mut b2);
+    assert_eq!(a, b2, "the same seed gives the same bootstrap");
+}
+
+#[test]
+fn bootstrap_rejects_too_few_runs_as_usage() {
+    let scratch = Scratch::new("bootstrap-usage");
+    let problem = repo().join("problems/ex4.toml");
+    assert_usage_error(&ident(&scratch.0, &["bootstrap", problem.to_str().expect("utf-8"), "--runs", "1"]));
 }

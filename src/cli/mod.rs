@@ -1,6 +1,7 @@
 //! The command line: a thin layer that parses arguments, calls the library, and turns every
 //! failure into one line on stderr with exit status 1 (2 for wrong usage, from clap).
 
+mod bootstrap;
 mod check;
 mod compare;
 mod fit;
@@ -39,12 +40,15 @@ enum Command {
     Profile(profile::Args),
     /// Fit several problems (different models of the same data) and rank them by AICc
     Compare(compare::Args),
+    /// Parametric bootstrap: refits of datasets simulated at the estimate, against the Wald intervals
+    Bootstrap(bootstrap::Args),
     /// List the built-in models, or describe one
     Models(models::Args),
 }
 
 pub fn main() -> ExitCode {
     restore_default_sigpipe();
+    crate::interrupt::install();
     std::panic::set_hook(Box::new(|info| {
         // A panic is a bug in ident, never the user's fault: say so in one line, no backtrace.
         let what = info.payload().downcast_ref::<&str>().map(|s| s.to_string())
@@ -68,10 +72,17 @@ pub fn main() -> ExitCode {
         Command::Check(a) => check::run(a),
         Command::Profile(a) => profile::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Bootstrap(a) => bootstrap::run(a),
         Command::Models(a) => models::run(a),
     };
     match result {
         Ok(code) => code,
+        // Whatever failed after an interruption failed because of it (no start finished, say):
+        // the status says interrupted, as the shell expects of a Ctrl-C.
+        Err(e) if crate::interrupt::requested() => {
+            eprintln!("error: interrupted: {}", one_line(&cause_chain(&e)));
+            ExitCode::from(crate::interrupt::EXIT_STATUS)
+        }
         Err(e) => {
             eprintln!("error: {}", one_line(&cause_chain(&e)));
             ExitCode::from(1)
@@ -95,6 +106,15 @@ fn cause_chain(e: &anyhow::Error) -> String {
 /// Joins a message onto one line: the contract promises a one-line cause.
 fn one_line(message: &str) -> String {
     message.split('\n').map(str::trim).filter(|s| !s.is_empty()).collect::<Vec<_>>().join(" ")
+}
+
+/// The exit status of a command whose outputs are written: 130 when SIGINT cut its work short.
+fn finished(interrupted: bool) -> ExitCode {
+    if interrupted {
+        ExitCode::from(crate::interrupt::EXIT_STATUS)
+    } else {
+        ExitCode::SUCCESS
+    }
 }
 
 /// Whether long work may draw a progress bar: only on a terminal and without --quiet.

@@ -31,6 +31,7 @@
 //! Gauss-Newton, the adaptive accuracy of Bock's parameter-estimation codes). A start whose warm-up fails begins the full
 //! phase at its own start point.
 
+pub mod bootstrap;
 pub mod bounded_step;
 pub mod lbfgs;
 pub mod discrepancy;
@@ -247,6 +248,8 @@ pub enum EstimationError {
     AllStartsFailed { first: String },
     #[error("{0}")]
     Final(String),
+    #[error("interrupted before any start finished")]
+    Interrupted,
 }
 
 /// The result of one local run.
@@ -298,6 +301,8 @@ pub struct MultistartSummary {
     pub best_index: usize,
     /// Final objective of every start in start order (None: failed), the waterfall's data.
     pub final_values: Vec<Option<f64>>,
+    /// Whether an interruption skipped starts (`starts` then counts those that ran).
+    pub interrupted: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -470,6 +475,12 @@ pub(crate) fn estimate_at_weight(
         },
         progress,
     );
+    // An interrupted multistart reports the starts that finished (a start in flight finishes).
+    let interrupted = starts.iter().any(Option::is_none);
+    let starts: Vec<StartRecord> = starts.into_iter().flatten().collect();
+    if starts.is_empty() {
+        return Err(EstimationError::Interrupted);
+    }
     let final_values: Vec<Option<f64>> = starts
         .iter()
         .map(|s| s.outcome.as_ref().ok().map(|f| f.objective))
@@ -500,6 +511,7 @@ pub(crate) fn estimate_at_weight(
         best_tolerance: tolerance,
         best_index,
         final_values,
+        interrupted,
     };
     let (mut counters, mut warm_up_counters) = (Counters::default(), Counters::default());
     for f in fits() {

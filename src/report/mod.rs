@@ -9,6 +9,7 @@
 //! objective of a failed start, a skipped data cell): the report prints them as "n/a" and
 //! `fit.json` as `null`, never as `NaN`.
 
+pub mod bootstrap;
 mod fit_json;
 pub mod goodness;
 mod markdown;
@@ -96,6 +97,9 @@ pub struct FitSummary {
     pub truth: Vec<(String, f64)>,
     /// The model's text and measured inputs, when it is written as equations.
     pub equations: Option<EquationsRow>,
+    /// What an interruption (SIGINT) left unfinished, when one stopped the fit: the report says
+    /// it first and `fit.json` has `"interrupted": true`.
+    pub interrupted: Option<String>,
 }
 
 /// `[fit] regularization` at the estimate: the penalty beside the data misfit, and how the weight
@@ -398,14 +402,43 @@ pub fn write_fit(summary: &FitSummary, dir: &Path) -> Result<Vec<PathBuf>, Repor
     Ok(written)
 }
 
-/// Creates the output folder `dir` (and its parents).
+/// Creates the output folder `dir` (and its parents), and removes what a killed run left of its
+/// temporary files there (see [`write_atomically`]).
 fn create_dir(dir: &Path) -> Result<(), ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })
+    std::fs::create_dir_all(dir).map_err(|source| ReportError::Io { path: dir.to_path_buf(), source })?;
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for entry in entries.flatten() {
+            let name = entry.file_name();
+            let name = name.to_string_lossy();
+            if name.starts_with('.') && name.contains(TEMPORARY_MARK) {
+                let _ = std::fs::remove_file(entry.path());
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The part of a temporary file's name that says it is one: `.fit.json.ident-tmp.<pid>`.
+const TEMPORARY_MARK: &str = ".ident-tmp.";
+
+/// Writes `contents` as `path`, atomically: into a temporary file in the same folder, then
+/// renamed over `path`. A rename within one file system replaces the name in one step, so a
+/// reader (or a run killed mid-write) sees the previous complete file or the new one, never a
+/// truncated one (SPEC.md "Interruption"). No fsync: the guarantee is against a killed process,
+/// not a power cut, and syncing every plot would cost more than the fit of a small problem.
+pub fn write_atomically(path: &Path, contents: &[u8]) -> std::io::Result<()> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let temporary = path.with_file_name(format!(".{name}{TEMPORARY_MARK}{}", std::process::id()));
+    let written = std::fs::write(&temporary, contents).and_then(|()| std::fs::rename(&temporary, path));
+    if written.is_err() {
+        let _ = std::fs::remove_file(&temporary);
+    }
+    written
 }
 
 fn write_text(dir: &Path, name: &str, text: &str) -> Result<PathBuf, ReportError> {
     let path = dir.join(name);
-    std::fs::write(&path, text).map_err(|source| ReportError::Io { path: path.clone(), source })?;
+    write_atomically(&path, text.as_bytes()).map_err(|source| ReportError::Io { path: path.clone(), source })?;
     Ok(path)
 }
 
@@ -596,6 +629,7 @@ pub(crate) mod tests {
             regularization: None,
             truth: vec![],
             equations: None,
+            interrupted: None,
         }
     }
 
@@ -712,8 +746,9 @@ pub(crate) mod tests {
         for name in ["fit.json", "report.md", "residuals.csv", "waterfall.svg", "histogram_v.svg", "histogram_i.svg"] {
             assert!(names.iter().any(|n| n == name), "{name} missing from {names:?}");
         }
-        // 2 experiments x 2 observables x (fit + residuals) + 2 histograms + the waterfall.
-        assert_eq!(names.iter().filter(|n| n.ends_with(".svg")).count(), 11);
+        // 2 experiments x 2 observables x (fit + residuals + autocorrelation) + 2 histograms +
+        // the waterfall.
+        assert_eq!(names.iter().filter(|n| n.ends_with(".svg")).count(), 15);
         for f in &files {
             assert!(f.is_file(), "{} was not written", f.display());
         }
@@ -721,11 +756,17 @@ pub(crate) mod tests {
         // report.md links only SVGs that exist, and every one of them parses.
         let md = std::fs::read_to_string(dir.join("report.md")).expect("report.md");
         let links = markdown::tests::image_links(&md);
-        assert_eq!(links.len(), 11, "{links:?}");
+        assert_eq!(links.len(), 15, "{links:?}");
         for link in &links {
             let svg = std::fs::read_to_string(dir.join(link)).unwrap_or_else(|e| panic!("{link}: {e}"));
             assert_eq!(check_xml(&svg).as_deref(), Ok("svg"), "{link}");
         }
+
+        // The autocorrelation of step's 5 residuals of v: stems at lags 0..4 and the 99% band
+        // 2.576/sqrt(5) = 1.152.
+        let acf = std::fs::read_to_string(dir.join("acf_step_v.svg")).expect("acf plot");
+        assert!(acf.contains("±1.15"), "the band's label");
+        assert_eq!(acf.matches("<circle").count(), 5 + 1);
 
         // The skipped cell is no point of the fit plot: 4 data points plus the legend's marker.
         let svg = std::fs::read_to_string(dir.join("fit_ramp_2_i.svg")).expect("fit plot of ramp 2, i");

@@ -28,6 +28,8 @@ const GREY_: RGBColor = RGBColor(120, 120, 120);
 pub enum Kind {
     Fit { experiment: usize, observable: usize },
     Residuals { experiment: usize, observable: usize },
+    /// The residuals' sample autocorrelation against lag, with the 99% band of white noise.
+    Autocorrelation { experiment: usize, observable: usize },
     Histogram { output: String },
     Waterfall,
     /// The data misfit against the regularisation weight over the search's trials.
@@ -62,7 +64,8 @@ impl Plots {
 }
 
 /// Which plots the summary calls for, in the report's order: the waterfall when at least one start
-/// finished, a fit and a residual plot per observable, a histogram per output with a residual.
+/// finished, a fit and a residual plot per observable, a histogram per output with a residual,
+/// a residual autocorrelation plot per observable.
 pub fn plan(s: &FitSummary) -> Plots {
     let mut names = FileNames::default();
     let mut items = Vec::new();
@@ -86,6 +89,19 @@ pub fn plan(s: &FitSummary) -> Plots {
         if !pooled_residuals(s, &output).is_empty() {
             let file = names.unique(&format!("histogram_{}", safe(&output)));
             items.push(Plot { file, kind: Kind::Histogram { output } });
+        }
+    }
+    // After the histograms: the report shows them with the goodness of fit, after the residual
+    // distributions.
+    for (e, exp) in s.experiments.iter().enumerate() {
+        for (o, obs) in exp.observables.iter().enumerate() {
+            if super::goodness::autocorrelation(&obs.residuals, 1).is_some() {
+                let stem = format!("{}_{}", safe(&exp.name), safe(&obs.output));
+                items.push(Plot {
+                    file: names.unique(&format!("acf_{stem}")),
+                    kind: Kind::Autocorrelation { experiment: e, observable: o },
+                });
+            }
         }
     }
     if let Some(r) = &s.regularization {
@@ -164,6 +180,7 @@ pub fn render(s: &FitSummary, plot: &Plot) -> Result<String, ReportError> {
     let drawn = match &plot.kind {
         Kind::Fit { experiment, observable } => fit(s, *experiment, *observable),
         Kind::Residuals { experiment, observable } => residuals(s, *experiment, *observable),
+        Kind::Autocorrelation { experiment, observable } => autocorrelation(s, *experiment, *observable),
         Kind::Histogram { output } => histogram(s, output),
         Kind::Waterfall => waterfall(s),
         Kind::Discrepancy => discrepancy(s),
@@ -390,6 +407,45 @@ fn residuals(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
             .label("weighted residual")
             .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
         legend(&mut chart, corner)
+    })
+}
+
+/// The sample autocorrelation of an observable's weighted residuals at lags 0..25 as stems, with
+/// the band +-2.576/sqrt(n) that white residuals stay inside at each lag 99% of the time (as
+/// MATLAB's `resid`): stems outside it say the residuals carry structure the model misses.
+fn autocorrelation(s: &FitSummary, e: usize, o: usize) -> Result<String, String> {
+    use super::goodness::{autocorrelation, ACF_LAGS, ACF_Z99};
+    let (exp, obs) = observable(s, e, o)?;
+    let (rho, n) = autocorrelation(&obs.residuals, ACF_LAGS).ok_or("fewer than two residuals, or constant ones")?;
+    let band = ACF_Z99 / (n as f64).sqrt();
+    let lags = (rho.len() - 1) as f64;
+    let (x0, x1) = (-0.5, lags + 0.5);
+    let low = rho.iter().fold(-band, |m, &r| m.min(r)).min(-0.2) * 1.1;
+    let (y0, y1) = (low, 1.1);
+    let title = format!("{}: {}, residual autocorrelation (n = {n})", exp.name, obs.output);
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, y0..y1), ("lag (samples)", "autocorrelation"), (2, 2))?;
+        chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
+        for sign in [1.0, -1.0] {
+            let series = chart
+                .draw_series(LineSeries::new([(x0, sign * band), (x1, sign * band)], RED_.stroke_width(1)))
+                .map_err(message)?;
+            if sign > 0.0 {
+                series
+                    .label(format!("±2.576/√n = ±{}: 99% band of white noise", sig(band, 3)))
+                    .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(1)));
+            }
+        }
+        for (k, &r) in rho.iter().enumerate() {
+            let colour = if k > 0 && r.abs() > band { RED_ } else { BLUE_ };
+            chart.draw_series(LineSeries::new([(k as f64, 0.0), (k as f64, r)], colour.stroke_width(3))).map_err(message)?;
+        }
+        chart
+            .draw_series(rho.iter().enumerate().map(|(k, &r)| Circle::new((k as f64, r), 3, BLUE_.filled())))
+            .map_err(message)?
+            .label("autocorrelation")
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
 }
 
@@ -853,4 +909,116 @@ pub fn overlay(o: &Overlay<'_>) -> Result<String, String> {
         }
         legend(&mut chart, corner)
     })
+}
+
+/// One parameter's bootstrap distribution for `ident bootstrap`.
+pub struct BootstrapHistogram<'a> {
+    pub name: &'a str,
+    pub unit: &'a str,
+    /// The refits' estimates, natural units.
+    pub values: &'a [f64],
+    pub estimate: f64,
+    pub wald: [f64; 2],
+    pub percentile: [f64; 2],
+}
+
+/// Histogram of a parameter's refits as a density, with the estimate the datasets were drawn at,
+/// the Wald interval and the bootstrap percentile interval: an asymmetry of the percentile
+/// interval about the estimate that the Wald one lacks shows where the linearisation fails.
+pub fn bootstrap_histogram(h: &BootstrapHistogram<'_>) -> Result<String, String> {
+    let finite: Vec<f64> = h.values.iter().copied().filter(|v| v.is_finite()).collect();
+    let ends = [h.estimate, h.wald[0], h.wald[1], h.percentile[0], h.percentile[1]];
+    let (x0, x1) = span(finite.iter().copied().chain(ends.iter().copied()));
+    let k = bin_count(finite.len());
+    let (lo, hi) = span(finite.iter().copied());
+    let width = (hi - lo) / k as f64;
+    let mut counts = vec![0usize; k];
+    for v in &finite {
+        counts[(((v - lo) / width).floor().max(0.0) as usize).min(k - 1)] += 1;
+    }
+    let n = finite.len().max(1) as f64;
+    let density: Vec<f64> = counts.iter().map(|&c| c as f64 / (n * width)).collect();
+    let top = density.iter().fold(0.0f64, |a, &b| a.max(b)).max(f64::MIN_POSITIVE) * 1.2;
+    let title = format!("{}: {} bootstrap estimates", h.name, finite.len());
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, 0.0..top), (&with_unit(h.name, h.unit), "density"), (4, 3))?;
+        chart
+            .draw_series(density.iter().enumerate().map(|(i, &d)| {
+                let left = lo + i as f64 * width;
+                Rectangle::new([(left, 0.0), (left + width, d)], BLUE_.mix(0.55).filled())
+            }))
+            .map_err(message)?
+            .label("refits")
+            .legend(|(x, y)| Rectangle::new([(x - 8, y - 5), (x + 8, y + 5)], BLUE_.mix(0.55).filled()));
+        let vertical = |x: f64, y: f64| vec![(x, 0.0), (x, y)];
+        chart
+            .draw_series(LineSeries::new(vertical(h.estimate, top), RED_.stroke_width(2)))
+            .map_err(message)?
+            .label("estimate (generating value)")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(2)));
+        for (i, &end) in h.wald.iter().enumerate() {
+            let s = chart.draw_series(LineSeries::new(vertical(end, top * 0.9), ORANGE_.stroke_width(2))).map_err(message)?;
+            if i == 0 {
+                s.label("Wald 95%").legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], ORANGE_.stroke_width(2)));
+            }
+        }
+        for (i, &end) in h.percentile.iter().enumerate() {
+            let s = chart.draw_series(LineSeries::new(vertical(end, top * 0.8), GREEN_.stroke_width(2))).map_err(message)?;
+            if i == 0 {
+                s.label("bootstrap 2.5-97.5%").legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREEN_.stroke_width(2)));
+            }
+        }
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
+    })
+}
+
+/// Most parameters a scatter-plot matrix shows: beyond it the cells are too small to read.
+pub const SCATTER_MAX: usize = 6;
+
+/// The pairwise scatter-plot matrix of the refits (parameter `a` against `b` below and above
+/// the diagonal, its name on the diagonal), with the estimate marked: the shape of the joint
+/// distribution the correlation matrix summarises in one number per pair.
+pub fn scatter_matrix(names: &[&str], values: &[Vec<f64>], estimate: &[f64]) -> Result<String, String> {
+    let k = names.len().min(SCATTER_MAX);
+    let cell = 240u32;
+    let size = (cell * k as u32 + 20, cell * k as u32 + 60);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(message)?;
+        let root = root.titled("Bootstrap estimates, pairwise", (FONT, 24)).map_err(message)?;
+        let cells = root.split_evenly((k, k));
+        let spans: Vec<(f64, f64)> = (0..k).map(|j| span(values[j].iter().copied().chain([estimate[j]]))).collect();
+        for (index, area) in cells.iter().enumerate() {
+            let (row, col) = (index / k, index % k);
+            if row == col {
+                area.draw(&Text::new(names[row].to_string(), (cell as i32 / 3, cell as i32 / 2 - 10), (FONT, 20)))
+                    .map_err(message)?;
+                continue;
+            }
+            let (x, y) = (spans[col], spans[row]);
+            let mut chart = ChartBuilder::on(area)
+                .margin(6)
+                .x_label_area_size(if row == k - 1 { 28 } else { 4 })
+                .y_label_area_size(if col == 0 { 56 } else { 4 })
+                .build_cartesian_2d(x.0..x.1, y.0..y.1)
+                .map_err(message)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_labels(if row == k - 1 { 3 } else { 0 })
+                .y_labels(if col == 0 { 3 } else { 0 })
+                .x_label_formatter(&|v| sig(*v, 3))
+                .y_label_formatter(&|v| sig(*v, 3))
+                .label_style((FONT, 12))
+                .draw()
+                .map_err(message)?;
+            chart
+                .draw_series(values[col].iter().zip(&values[row]).map(|(&a, &b)| Circle::new((a, b), 2, BLUE_.mix(0.6).filled())))
+                .map_err(message)?;
+            chart.draw_series(std::iter::once(Cross::new((estimate[col], estimate[row]), 6, RED_.stroke_width(2)))).map_err(message)?;
+        }
+        root.present().map_err(message)?;
+    }
+    Ok(svg)
 }
