@@ -82,6 +82,45 @@ pub const ACF_Z99: f64 = 2.575_829_303_548_901;
 /// in Ljung-Box above), with their count n. None for fewer than two residuals or a constant series;
 /// lags beyond n - 1 are left out.
 pub fn autocorrelation(residuals: &[f64], max_lag: usize) -> Option<(Vec<f64>, usize)> {
+    autocorrelation_of(residuals, max_lag)
+}
+
+/// The sample cross-correlation r_eu(k) = sum_t e_(t+k) u_t / sqrt(sum e^2 sum u^2) of residuals
+/// e and an input u sampled at the same times (both centred; pairs with a non-finite member left
+/// out), for k = -max_lag .. max_lag: a positive k is the input leading the residuals, as in
+/// MATLAB's `resid`. Residuals independent of the input stay inside +-2.576/sqrt(n) at each lag
+/// 99% of the time; outside it, the model misses part of the input's effect (at positive lags)
+/// or the input is fed back from the output (at negative ones). None with fewer than two pairs
+/// or a constant series.
+pub fn cross_correlation(residuals: &[f64], input: &[f64], max_lag: usize) -> Option<(Vec<(i64, f64)>, usize)> {
+    let pairs: Vec<(f64, f64)> = residuals.iter().zip(input).filter(|(e, u)| e.is_finite() && u.is_finite()).map(|(e, u)| (*e, *u)).collect();
+    let n = pairs.len();
+    if n < 2 {
+        return None;
+    }
+    let (me, mu) = pairs.iter().fold((0.0, 0.0), |(a, b), (e, u)| (a + e, b + u));
+    let (me, mu) = (me / n as f64, mu / n as f64);
+    let e: Vec<f64> = pairs.iter().map(|p| p.0 - me).collect();
+    let u: Vec<f64> = pairs.iter().map(|p| p.1 - mu).collect();
+    let norm = (e.iter().map(|v| v * v).sum::<f64>() * u.iter().map(|v| v * v).sum::<f64>()).sqrt();
+    if !(norm > 0.0) {
+        return None;
+    }
+    let lag = max_lag.min(n - 1) as i64;
+    let r = (-lag..=lag)
+        .map(|k| {
+            let s: f64 = if k >= 0 {
+                e[k as usize..].iter().zip(&u).map(|(a, b)| a * b).sum()
+            } else {
+                u[(-k) as usize..].iter().zip(&e).map(|(a, b)| a * b).sum()
+            };
+            (k, s / norm)
+        })
+        .collect();
+    Some((r, n))
+}
+
+fn autocorrelation_of(residuals: &[f64], max_lag: usize) -> Option<(Vec<f64>, usize)> {
     let r: Vec<f64> = residuals.iter().copied().filter(|v| v.is_finite()).collect();
     let n = r.len();
     if n < 2 {
@@ -180,6 +219,26 @@ fn used<'a>(data: &'a [f64], model: &'a [f64]) -> impl Iterator<Item = (f64, f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn cross_correlation_finds_the_lag_of_a_delayed_input() {
+        // e_t = u_(t-3) for a white-ish u: r_eu peaks at lag +3 with value close to 1 (the
+        // overlap is n - 3 of n terms), and is small elsewhere.
+        let mut next = crate::test_support::sequence(5);
+        let u: Vec<f64> = (0..400).map(|_| next()).collect();
+        let e: Vec<f64> = (0..400).map(|t| if t >= 3 { u[t - 3] } else { 0.0 }).collect();
+        let (r, n) = cross_correlation(&e, &u, 25).expect("defined");
+        assert_eq!((n, r.len()), (400, 51));
+        let (k, peak) = r.iter().copied().fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+        assert_eq!(k, 3);
+        assert!(peak > 0.98, "{peak}");
+        let band = ACF_Z99 / 20.0;
+        assert!(r.iter().filter(|(k, _)| *k != 3).all(|(_, v)| v.abs() < 2.0 * band), "{r:?}");
+        // Input leading (k > 0) against the output fed back (k < 0): the mirror image.
+        let (m, _) = cross_correlation(&u, &e, 25).expect("defined");
+        assert_eq!(m.iter().copied().fold((0, f64::MIN), |a, b| if b.1 > a.1 { b } else { a }).0, -3);
+        assert!(cross_correlation(&[1.0, 1.0], &[0.0, 1.0], 5).is_none());
+    }
 
     #[test]
     fn autocorrelation_of_known_series() {

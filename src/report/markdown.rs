@@ -595,13 +595,35 @@ fn residual_correlation(out: &mut String, s: &FitSummary, plots: &Plots) -> fmt:
         out,
         "The weighted residuals' sample autocorrelation at lags 0 to {} (in samples), with the band \
          ±2.576/√n that white residuals stay inside at each lag 99% of the time, as MATLAB's `resid`; \
-         stems outside it (red) are correlation the model leaves in the residuals. The cross-correlation \
-         of residuals with measured inputs, `resid`'s second panel, will come with models that have \
-         measured inputs: the built-in models are driven by inputs given in closed form.\n",
+         stems outside it (red) are correlation the model leaves in the residuals.\n",
         super::goodness::ACF_LAGS
     )?;
     for (alt, file) in files {
         image(out, &alt, file)?;
+    }
+    let mut cross = Vec::new();
+    for (e, exp) in s.experiments.iter().enumerate() {
+        for (o, obs) in exp.observables.iter().enumerate() {
+            for (i, input) in s.equations.iter().flat_map(|eq| eq.inputs.iter().enumerate()) {
+                if let Some(file) = plots.file(&Kind::CrossCorrelation { experiment: e, observable: o, input: i }) {
+                    cross.push((format!("{}: {} residuals against input {}", exp.name, obs.output, input.input), file));
+                }
+            }
+        }
+    }
+    if !cross.is_empty() {
+        writeln!(
+            out,
+            "### Residual cross-correlation with the measured inputs\n\nThe weighted residuals' sample \
+             cross-correlation with each measured input (at the observation times, interpolated as the model \
+             sees it) at lags -{lags} to {lags}, with the same 99% band, as `resid`'s second panel: stems \
+             outside it at positive lags (the input leading) are an effect of the input the model misses; at \
+             negative lags, feedback from the output to the input.\n",
+            lags = super::goodness::ACF_LAGS
+        )?;
+        for (alt, file) in cross {
+            image(out, &alt, file)?;
+        }
     }
     Ok(())
 }

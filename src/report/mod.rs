@@ -153,6 +153,27 @@ pub struct InputRow {
     pub values: Vec<f64>,
 }
 
+impl InputRow {
+    /// The input at time t as the model sees it: linear between samples, or each sample held
+    /// until the next ("previous"); the end values held outside the samples.
+    pub fn at(&self, t: f64) -> f64 {
+        let (Some(&first), Some(&last)) = (self.times.first(), self.times.last()) else { return f64::NAN };
+        if t <= first {
+            return self.values[0];
+        }
+        if t >= last {
+            return self.values[self.values.len() - 1];
+        }
+        // The last sample at or before t.
+        let k = self.times.partition_point(|&s| s <= t) - 1;
+        if self.interpolation == "previous" || self.times[k] == t {
+            return self.values[k];
+        }
+        let w = (t - self.times[k]) / (self.times[k + 1] - self.times[k]);
+        self.values[k] + w * (self.values[k + 1] - self.values[k])
+    }
+}
+
 /// An estimated parameter (a model parameter, an initial state "x0.<state>" or a noise level
 /// "sigma.<output>").
 #[derive(Debug, Clone, Default, Serialize)]
@@ -800,5 +821,20 @@ pub(crate) mod tests {
         s.correlation[0].pop();
         assert!(matches!(write_fit(&s, &dir), Err(ReportError::Inconsistent(_))));
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// A measured input as the model sees it between and beyond its samples.
+    #[test]
+    fn input_row_interpolates_as_its_kind_says() {
+        let row = |kind: &str| InputRow {
+            interpolation: kind.into(),
+            times: vec![0.0, 1.0, 3.0],
+            values: vec![2.0, 4.0, 0.0],
+            ..InputRow::default()
+        };
+        let (linear, held) = (row("linear"), row("previous"));
+        assert_eq!([linear.at(-1.0), linear.at(0.5), linear.at(1.0), linear.at(2.0), linear.at(5.0)], [2.0, 3.0, 4.0, 2.0, 0.0]);
+        assert_eq!([held.at(-1.0), held.at(0.5), held.at(1.0), held.at(2.999), held.at(3.0)], [2.0, 2.0, 4.0, 4.0, 0.0]);
+        assert!(InputRow::default().at(1.0).is_nan());
     }
 }

@@ -30,6 +30,9 @@ pub enum Kind {
     Residuals { experiment: usize, observable: usize },
     /// The residuals' sample autocorrelation against lag, with the 99% band of white noise.
     Autocorrelation { experiment: usize, observable: usize },
+    /// The residuals' cross-correlation with a measured input (index into
+    /// `FitSummary::equations`' inputs) against lag, with the 99% band.
+    CrossCorrelation { experiment: usize, observable: usize, input: usize },
     Histogram { output: String },
     Waterfall,
     /// The data misfit against the regularisation weight over the search's trials.
@@ -101,6 +104,13 @@ pub fn plan(s: &FitSummary) -> Plots {
                     file: names.unique(&format!("acf_{stem}")),
                     kind: Kind::Autocorrelation { experiment: e, observable: o },
                 });
+                let inputs = s.equations.iter().flat_map(|eq| eq.inputs.iter().enumerate());
+                for (i, input) in inputs.filter(|(_, row)| row.experiment == exp.name) {
+                    items.push(Plot {
+                        file: names.unique(&format!("ccf_{stem}_{}", safe(&input.input))),
+                        kind: Kind::CrossCorrelation { experiment: e, observable: o, input: i },
+                    });
+                }
             }
         }
     }
@@ -181,6 +191,7 @@ pub fn render(s: &FitSummary, plot: &Plot) -> Result<String, ReportError> {
         Kind::Fit { experiment, observable } => fit(s, *experiment, *observable),
         Kind::Residuals { experiment, observable } => residuals(s, *experiment, *observable),
         Kind::Autocorrelation { experiment, observable } => autocorrelation(s, *experiment, *observable),
+        Kind::CrossCorrelation { experiment, observable, input } => cross_correlation(s, *experiment, *observable, *input),
         Kind::Histogram { output } => histogram(s, output),
         Kind::Waterfall => waterfall(s),
         Kind::Discrepancy => discrepancy(s),
@@ -444,6 +455,48 @@ fn autocorrelation(s: &FitSummary, e: usize, o: usize) -> Result<String, String>
             .draw_series(rho.iter().enumerate().map(|(k, &r)| Circle::new((k as f64, r), 3, BLUE_.filled())))
             .map_err(message)?
             .label("autocorrelation")
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
+        legend(&mut chart, SeriesLabelPosition::UpperRight)
+    })
+}
+
+/// The cross-correlation of an observable's weighted residuals with a measured input (at the
+/// observation times, as the model sees it) at lags -25..25 as stems, with the band
+/// +-2.576/sqrt(n) (MATLAB's `resid`, second panel): stems outside it at positive lags say the
+/// model misses part of the input's effect on this output.
+fn cross_correlation(s: &FitSummary, e: usize, o: usize, i: usize) -> Result<String, String> {
+    use super::goodness::{cross_correlation, ACF_LAGS, ACF_Z99};
+    let (exp, obs) = observable(s, e, o)?;
+    let input = s.equations.as_ref().and_then(|eq| eq.inputs.get(i)).ok_or("no such input")?;
+    let u: Vec<f64> = obs.times.iter().map(|&t| input.at(t)).collect();
+    let (r, n) = cross_correlation(&obs.residuals, &u, ACF_LAGS).ok_or("fewer than two pairs, or a constant series")?;
+    let band = ACF_Z99 / (n as f64).sqrt();
+    let lag = r.last().map_or(0, |p| p.0) as f64;
+    let (x0, x1) = (-lag - 0.5, lag + 0.5);
+    let low = r.iter().fold(-band, |m, p| m.min(p.1)).min(-0.2) * 1.1;
+    let high = r.iter().fold(band, |m, p| m.max(p.1)).max(0.2) * 1.1;
+    let title = format!("{}: {} residuals against input {} (n = {n})", exp.name, obs.output, input.input);
+    canvas(|root| {
+        let mut chart = axes(root, &title, (x0..x1, low..high), ("lag (samples; > 0: input leads)", "cross-correlation"), (2, 2))?;
+        chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
+        for sign in [1.0, -1.0] {
+            let series = chart
+                .draw_series(LineSeries::new([(x0, sign * band), (x1, sign * band)], RED_.stroke_width(1)))
+                .map_err(message)?;
+            if sign > 0.0 {
+                series
+                    .label(format!("±2.576/√n = ±{}: 99% band", sig(band, 3)))
+                    .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(1)));
+            }
+        }
+        for &(k, v) in &r {
+            let colour = if v.abs() > band { RED_ } else { BLUE_ };
+            chart.draw_series(LineSeries::new([(k as f64, 0.0), (k as f64, v)], colour.stroke_width(3))).map_err(message)?;
+        }
+        chart
+            .draw_series(r.iter().map(|&(k, v)| Circle::new((k as f64, v), 3, BLUE_.filled())))
+            .map_err(message)?
+            .label("cross-correlation")
             .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
         legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
