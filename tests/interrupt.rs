@@ -54,7 +54,7 @@ fn sigint_during_a_long_multistart_writes_the_finished_starts_and_exits_130() {
     let fit = json(&scratch.path("out/fit.json"));
     assert_eq!(fit["interrupted"], Value::Bool(true));
     let starts = fit["multistart"]["starts"].as_u64().expect("starts");
-    assert!(starts >= 1 && starts < 2000, "{starts} starts");
+    assert!((1..2000).contains(&starts), "{starts} starts");
     assert_eq!(fit["multistart"]["final_values"].as_array().map(Vec::len), Some(starts as usize));
     let report = scratch.read("out/report.md");
     let top: Vec<&str> = report.lines().take(3).collect();
@@ -74,7 +74,7 @@ fn sigint_during_a_bootstrap_writes_the_finished_refits_and_exits_130() {
     assert_eq!(b["interrupted"], Value::Bool(true));
     assert_eq!(b["runs"], 20000);
     let finished = b["finished"].as_u64().expect("finished");
-    assert!(finished >= 2 && finished < 20000, "{finished} refits");
+    assert!((2..20000).contains(&finished), "{finished} refits");
     assert!(b["parameters"][0]["boot_sd"].as_f64().is_some_and(|v| v > 0.0));
     assert!(scratch.read("bs/bootstrap.md").lines().take(5).any(|l| l.starts_with("**Interrupted:**")));
 }
@@ -133,4 +133,19 @@ fn a_run_killed_while_writing_leaves_only_complete_files() {
         let _ = child.wait_with_output();
         all_complete(&out, &reference);
     }
+}
+
+#[test]
+fn a_second_sigint_exits_at_once_without_writing() {
+    let scratch = common::Scratch::new("sigint-twice");
+    let problem = common::root().join("problems/ex4.toml");
+    let problem = problem.to_str().expect("utf-8 path");
+    let child = spawn(&scratch.0, &["fit", problem, "--starts", "2000", "--out", "out", "--quiet"]);
+    std::thread::sleep(Duration::from_millis(1000));
+    signal(&child, libc::SIGINT);
+    signal(&child, libc::SIGINT);
+    let out = child.wait_with_output().expect("waits");
+    assert_eq!(out.status.code(), Some(130));
+    // It quit inside the multistart: nothing was written (the folder is made with the outputs).
+    assert!(!scratch.path("out/fit.json").exists());
 }
