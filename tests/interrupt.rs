@@ -138,14 +138,19 @@ fn a_run_killed_while_writing_leaves_only_complete_files() {
 #[test]
 fn a_second_sigint_exits_at_once_without_writing() {
     let scratch = common::Scratch::new("sigint-twice");
-    let problem = common::root().join("problems/ex4.toml");
+    // ex3-field: each start takes seconds, so the first SIGINT leaves work in flight for far
+    // longer than the pause before the second. The pause lets the first be handled: signals of
+    // one kind sent back to back may merge into one.
+    let problem = common::root().join("problems/ex3-field.toml");
     let problem = problem.to_str().expect("utf-8 path");
-    let child = spawn(&scratch.0, &["fit", problem, "--starts", "2000", "--out", "out", "--quiet"]);
+    let child = spawn(&scratch.0, &["fit", problem, "--out", "out", "--quiet"]);
     std::thread::sleep(Duration::from_millis(1000));
     signal(&child, libc::SIGINT);
+    std::thread::sleep(Duration::from_millis(200));
+    let clock = Instant::now();
     signal(&child, libc::SIGINT);
     let out = child.wait_with_output().expect("waits");
     assert_eq!(out.status.code(), Some(130));
-    // It quit inside the multistart: nothing was written (the folder is made with the outputs).
-    assert!(!scratch.path("out/fit.json").exists());
+    assert!(clock.elapsed() < Duration::from_millis(500), "it did not wait for the work in flight");
+    assert!(!scratch.path("out/fit.json").exists(), "nothing is written");
 }
