@@ -140,17 +140,41 @@ pub fn choose(
     let mut trials: Vec<Trial> = Vec::new();
     // The latest estimate (natural units): the next trial's start.
     let mut start: Vec<f64> = config.parameters.iter().map(|q| q.initial).collect();
+    // The latest trial's fit: what an interruption leaves as the result.
+    let last: std::cell::RefCell<Option<Estimate>> = std::cell::RefCell::new(None);
     let at = |log_w: f64, start: &mut Vec<f64>, trials: &mut Vec<Trial>| -> Result<f64, EstimationError> {
+        if crate::interrupt::requested() {
+            return Err(EstimationError::Interrupted);
+        }
         let weight = 10f64.powf(log_w);
         let c = trial_config(config, &reg, weight, start, 1)?;
         let e = estimate_at_weight(model, &c, &|_| {})?;
         let chi2 = e.goodness.objective;
         trials.push(Trial { weight, chi2, penalty: e.best.penalty });
         *start = e.best.p.clone();
+        *last.borrow_mut() = Some(e);
         Ok(chi2 - target)
     };
+    let interrupted = |trials: Vec<Trial>| -> Result<Estimate, EstimationError> {
+        let Some(mut e) = last.borrow_mut().take() else {
+            return Err(EstimationError::Interrupted);
+        };
+        e.multistart.interrupted = true;
+        let weight = trials.last().map_or(0.0, |t| t.weight);
+        if let Some(r) = e.regularization.as_mut() {
+            let note = Some(format!(
+                "the weight search was interrupted after {} trials: the last trial's fit (weight {weight:.3e}, one start) is the result",
+                trials.len()
+            ));
+            r.choice = Some(WeightChoice { rule, target, tolerance, trials, weight, bracketed: false, note });
+        }
+        Ok(e)
+    };
     let x0 = first_weight(model, config)?.log10();
-    let f0 = at(x0, &mut start, &mut trials)?;
+    let f0 = match at(x0, &mut start, &mut trials) {
+        Err(EstimationError::Interrupted) => return interrupted(trials),
+        other => other?,
+    };
     // Bracket: (a, fa) below the target, (b, fb) above.
     let (mut a, mut fa, mut b, mut fb) = (x0, f0, x0, f0);
     let mut note = None;
@@ -160,7 +184,11 @@ pub fn choose(
     let mut f = f0;
     if !bracketed {
         for _ in 0..MAX_DECADES {
-            let (xn, fn_) = (x + direction, at(x + direction, &mut start, &mut trials)?);
+            let fn_ = match at(x + direction, &mut start, &mut trials) {
+                Err(EstimationError::Interrupted) => return interrupted(trials),
+                other => other?,
+            };
+            let xn = x + direction;
             if (fn_ < 0.0) != (f < 0.0) || fn_.abs() <= tolerance {
                 if direction > 0.0 {
                     (a, fa, b, fb) = (x, f, xn, fn_);
@@ -199,7 +227,10 @@ pub fn choose(
         while trials.len() < MAX_TRIALS && b - a > BRACKET_DECADES {
             let xc = (a * fb - b * fa) / (fb - fa);
             let xc = if xc.is_finite() && xc > a && xc < b { xc } else { 0.5 * (a + b) };
-            let fc = at(xc, &mut start, &mut trials)?;
+            let fc = match at(xc, &mut start, &mut trials) {
+                Err(EstimationError::Interrupted) => return interrupted(trials),
+                other => other?,
+            };
             chosen = xc;
             if fc.abs() <= tolerance {
                 break;
@@ -223,7 +254,10 @@ pub fn choose(
     // The final multistart starts from the last trial's estimate, the nearest to the chosen
     // weight's.
     let c = trial_config(config, &reg, weight, &start, config.starts)?;
-    let mut e = estimate_at_weight(model, &c, progress)?;
+    let mut e = match estimate_at_weight(model, &c, progress) {
+        Err(EstimationError::Interrupted) => return interrupted(trials),
+        other => other?,
+    };
     if let Some(r) = e.regularization.as_mut() {
         r.choice = Some(WeightChoice { rule, target, tolerance, trials, weight, bracketed, note });
     }
