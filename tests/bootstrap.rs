@@ -128,13 +128,14 @@ fn bootstrap_interval_is_skewed_where_wald_is_symmetric() {
 
 /// The noise models of the other losses: with sigma "estimate" (l2) the datasets get the
 /// estimated noise level, and with l1 Laplace noise of scale sigma. The rc charge curve of the
-/// coverage test, 400 refits each. With an estimated sigma the bootstrap SDs match the Wald SEs
-/// within 20%: the Monte Carlo error of an SD from 400 refits is 3.5%, and the estimated noise
+/// coverage test, 400 refits each. With an estimated sigma the bootstrap SDs (of sigma.Vc too)
+/// match the Wald SEs within 20%: the Monte Carlo error of an SD from 400 refits is 3.5%, and the estimated noise
 /// level's own spread (relative SE 1/sqrt(2 * 31) = 13% from 31 samples) enters the refits but
 /// not the Wald SE at the one estimate. With l1 the Wald SE is the asymptotic least-absolute-
 /// deviation covariance, which finite samples approach from above: on 31 samples the refits
 /// spread wider than it (SD/SE above 1, below 1.5), on 301 samples within 20% of it, and closer
-/// than on 31. Measured: estimated sigma SD/SE 0.997 (R), 0.986 (x0.Vc), coverage 94.1% +- 0.8;
+/// than on 31. Measured: estimated sigma SD/SE 0.997 (R), 0.986 (x0.Vc), 1.035 (sigma.Vc), pooled
+/// coverage 94.1% +- 0.8 (sigma.Vc's own 91%);
 /// l1 on 31 samples 1.21, 1.29, coverage 87.8% +- 1.2 (the Wald intervals under-cover); l1 on
 /// 301 samples 1.09, 1.08, coverage 92.4% +- 0.9.
 #[test]
@@ -151,6 +152,10 @@ fn bootstrap_with_an_estimated_sigma_and_with_the_laplace_loss() {
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(b.noise.name(), if name.starts_with("l1") { "Laplace" } else { "Gaussian" });
         assert_eq!(b.failed, 0, "{name}: {:?}", b.failures.first());
+        // The estimated noise level has its row after the model parameters.
+        let names: Vec<&str> = b.parameters.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, if name == "estimated-sigma" { vec!["R", "x0.Vc", "sigma.Vc"] } else { vec!["R", "x0.Vc"] });
+        assert_eq!(b.coverage.trials, 2 * b.refits.len(), "the pooled coverage is over the model parameters");
         for p in &b.parameters {
             let ratio = p.sd / p.std_error;
             eprintln!("{name} {}: SD/SE {ratio:.3}, coverage {}", p.name, p.coverage);

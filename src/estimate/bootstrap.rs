@@ -106,6 +106,10 @@ pub struct Refit {
     pub theta: Vec<f64>,
     /// The refit's own 95% Wald intervals, natural units.
     pub ci95: Vec<[f64; 2]>,
+    /// The refit's estimated noise levels (one per group whose sigma is estimated) and their
+    /// Wald intervals.
+    pub noise: Vec<f64>,
+    pub noise_ci95: Vec<[f64; 2]>,
     pub converged: bool,
 }
 
@@ -127,6 +131,9 @@ pub struct BootParameter {
     pub percentile95: [f64; 2],
     /// The fraction of refits whose Wald ci95 holds `estimate`.
     pub coverage: f64,
+    /// An estimated noise level ("sigma.<output>"), listed after the model parameters and left
+    /// out of the pooled coverage and the correlation.
+    pub noise: bool,
 }
 
 /// The fraction of refits whose Wald interval holds the generating value, pooled over the
@@ -161,8 +168,9 @@ pub struct Bootstrap {
     pub failures: Vec<(usize, String)>,
     /// (run, refit) of each successful one, in run order.
     pub refits: Vec<(usize, Refit)>,
+    /// The model parameters, then the estimated noise levels.
     pub parameters: Vec<BootParameter>,
-    /// Correlation of the refits' estimates in the optimiser's scale (as the Wald correlation).
+    /// Correlation of the refits' model-parameter estimates in the optimiser's scale (as the Wald correlation).
     pub correlation: Vec<Vec<f64>>,
     pub coverage: Coverage,
     /// Whether an interruption stopped the runs before all had ended.
@@ -288,6 +296,8 @@ pub fn bootstrap(
             let outcome = match estimate_at_weight(&resampled, &refit_config, &|_| {}) {
                 Ok(est) => Outcome::Done(Refit {
                     ci95: est.uncertainty.parameters.iter().map(|u| u.ci95).collect(),
+                    noise: est.noise.iter().map(|n| n.scale).collect(),
+                    noise_ci95: est.noise.iter().map(|n| noise_ci95(n.scale, n.std_error)).collect(),
                     converged: est.best.converged,
                     p: est.best.p,
                     theta: est.best.theta,
@@ -329,26 +339,37 @@ pub fn bootstrap(
     })
 }
 
+/// The Wald interval of a noise level, as the fit report gives it (clipped at 0).
+fn noise_ci95(scale: f64, std_error: f64) -> [f64; 2] {
+    [(scale - Z95 * std_error).max(0.0), scale + Z95 * std_error]
+}
+
 fn summarise(fit: &Estimate, refits: &[(usize, Refit)]) -> Vec<BootParameter> {
-    fit.uncertainty
-        .parameters
-        .iter()
+    let parameters = fit.uncertainty.parameters.iter().map(|u| (u.name.clone(), u.estimate, u.std_error, u.ci95));
+    let noise = fit.noise.iter().map(|n| (n.name.clone(), n.scale, n.std_error, noise_ci95(n.scale, n.std_error)));
+    let n_params = fit.uncertainty.parameters.len();
+    parameters
+        .chain(noise)
         .enumerate()
-        .map(|(k, u)| {
-            let mut values: Vec<f64> = refits.iter().map(|(_, r)| r.p[k]).collect();
+        .map(|(k, (name, estimate, std_error, ci95))| {
+            let is_noise = k >= n_params;
+            let value = |r: &Refit| if is_noise { r.noise[k - n_params] } else { r.p[k] };
+            let interval = |r: &Refit| if is_noise { r.noise_ci95[k - n_params] } else { r.ci95[k] };
+            let mut values: Vec<f64> = refits.iter().map(|(_, r)| value(r)).collect();
             let (mean, sd) = mean_sd(&values);
             values.sort_by(f64::total_cmp);
-            let held = refits.iter().filter(|(_, r)| holds(r.ci95[k], u.estimate)).count();
+            let held = refits.iter().filter(|(_, r)| holds(interval(r), estimate)).count();
             BootParameter {
-                name: u.name.clone(),
-                estimate: u.estimate,
-                std_error: u.std_error,
-                ci95: u.ci95,
+                name,
+                estimate,
+                std_error,
+                ci95,
                 mean,
-                bias: mean - u.estimate,
+                bias: mean - estimate,
                 sd,
                 percentile95: [percentile(&values, 0.025), percentile(&values, 0.975)],
                 coverage: if refits.is_empty() { f64::NAN } else { held as f64 / refits.len() as f64 },
+                noise: is_noise,
             }
         })
         .collect()
@@ -360,7 +381,8 @@ fn holds(ci: [f64; 2], value: f64) -> bool {
     ci[0] <= value && value <= ci[1]
 }
 
-fn coverage(parameters: &[BootParameter], refits: usize) -> Coverage {
+fn coverage(all: &[BootParameter], refits: usize) -> Coverage {
+    let parameters: Vec<&BootParameter> = all.iter().filter(|p| !p.noise).collect();
     let trials = refits * parameters.len();
     let m = trials as f64;
     let fraction = if trials == 0 { f64::NAN } else { parameters.iter().map(|p| p.coverage).sum::<f64>() / parameters.len() as f64 };

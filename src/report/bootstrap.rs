@@ -73,11 +73,15 @@ fn num(v: f64) -> Option<f64> {
 pub fn write(summary: &FitSummary, b: &Bootstrap, fit_wall_s: f64, wall_s: f64, dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     super::create_dir(dir)?;
     let mut written = Vec::new();
-    let values: Vec<Vec<f64>> = (0..b.parameters.len()).map(|k| b.refits.iter().map(|(_, r)| r.p[k]).collect()).collect();
+    let n_params = summary.estimated.len();
+    let rows: Vec<&super::ParameterRow> = summary.all_parameters().collect();
+    let values: Vec<Vec<f64>> = (0..b.parameters.len())
+        .map(|k| b.refits.iter().map(|(_, r)| if k < n_params { r.p[k] } else { r.noise[k - n_params] }).collect())
+        .collect();
     let mut histograms = Vec::new();
     if !b.refits.is_empty() {
         for (k, p) in b.parameters.iter().enumerate() {
-            let row = &summary.estimated[k];
+            let row = rows[k];
             let file = format!("bootstrap_{}.svg", plots::safe(&p.name));
             let svg = plots::bootstrap_histogram(&BootstrapHistogram {
                 name: &p.name,
@@ -92,9 +96,9 @@ pub fn write(summary: &FitSummary, b: &Bootstrap, fit_wall_s: f64, wall_s: f64, 
             histograms.push(file);
         }
     }
-    let scatter = if b.parameters.len() >= 2 && b.refits.len() >= 2 {
-        let names: Vec<&str> = b.parameters.iter().map(|p| p.name.as_str()).collect();
-        let estimate: Vec<f64> = b.parameters.iter().map(|p| p.estimate).collect();
+    let scatter = if n_params >= 2 && b.refits.len() >= 2 {
+        let names: Vec<&str> = b.parameters[..n_params].iter().map(|p| p.name.as_str()).collect();
+        let estimate: Vec<f64> = b.parameters[..n_params].iter().map(|p| p.estimate).collect();
         let file = "bootstrap_scatter.svg".to_string();
         let svg = plots::scatter_matrix(&names, &values, &estimate).map_err(|message| ReportError::Plot { file: file.clone(), message })?;
         written.push(write_text(dir, &file, &svg)?);
@@ -102,7 +106,7 @@ pub fn write(summary: &FitSummary, b: &Bootstrap, fit_wall_s: f64, wall_s: f64, 
     } else {
         None
     };
-    let k = b.parameters.len();
+    let k = n_params;
     let json = Json {
         problem: &summary.problem,
         runs: b.settings.runs,
@@ -114,7 +118,7 @@ pub fn write(summary: &FitSummary, b: &Bootstrap, fit_wall_s: f64, wall_s: f64, 
         parameters: b
             .parameters
             .iter()
-            .zip(&summary.estimated)
+            .zip(rows.iter().copied())
             .map(|(p, row)| JsonParameter {
                 name: &p.name,
                 unit: &row.unit,
@@ -202,7 +206,7 @@ fn markdown(s: &FitSummary, b: &Bootstrap, histograms: &[String], scatter: Optio
     let rows: Vec<Vec<String>> = b
         .parameters
         .iter()
-        .zip(&s.estimated)
+        .zip(s.all_parameters())
         .map(|(p, row)| {
             vec![
                 code(&p.name),
@@ -247,14 +251,20 @@ fn markdown(s: &FitSummary, b: &Bootstrap, histograms: &[String], scatter: Optio
     writeln!(
         out,
         "The trials of one refit share its dataset, so with correlated parameters the binomial standard \
-         error understates the spread; the per-parameter figures in the table have n = {} each. Nominal: {}%.\n",
+         error understates the spread; the per-parameter figures in the table have n = {} each. Nominal: {}%.{}\n",
         b.refits.len(),
-        sig(100.0 * NOMINAL, 2)
+        sig(100.0 * NOMINAL, 2),
+        if b.parameters.iter().any(|p| p.noise) {
+            " The pooled figure is over the model parameters; the estimated noise levels' coverage is in the table."
+        } else {
+            ""
+        }
     )?;
-    if b.parameters.len() >= 2 {
+    if b.correlation.len() >= 2 {
         writeln!(out, "## Correlation of the bootstrap estimates\n")?;
         writeln!(out, "In the optimiser's scale (log10 for log parameters), as the fit report's Wald correlation (in brackets).\n")?;
-        let header: Vec<String> = std::iter::once(String::new()).chain(b.parameters.iter().map(|p| code(&p.name))).collect();
+        let header: Vec<String> =
+            std::iter::once(String::new()).chain(b.parameters[..b.correlation.len()].iter().map(|p| code(&p.name))).collect();
         let header: Vec<&str> = header.iter().map(String::as_str).collect();
         let rows: Vec<Vec<String>> = b
             .correlation
@@ -276,7 +286,7 @@ fn markdown(s: &FitSummary, b: &Bootstrap, histograms: &[String], scatter: Optio
     }
     if let Some(file) = scatter {
         writeln!(out, "## Pairwise scatter\n")?;
-        if b.parameters.len() > plots::SCATTER_MAX {
+        if b.correlation.len() > plots::SCATTER_MAX {
             writeln!(out, "The first {} parameters.\n", plots::SCATTER_MAX)?;
         }
         image(&mut out, "pairwise scatter of the bootstrap estimates", file)?;

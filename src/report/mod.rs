@@ -317,7 +317,7 @@ pub struct WarmUpCounters {
 
 impl FitSummary {
     /// Noise levels and model parameters in the order of the correlation matrix.
-    fn all_parameters(&self) -> impl Iterator<Item = &ParameterRow> {
+    pub(crate) fn all_parameters(&self) -> impl Iterator<Item = &ParameterRow> {
         self.estimated.iter().chain(&self.noise)
     }
 
