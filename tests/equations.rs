@@ -452,3 +452,30 @@ data = "x.csv"
         assert!(failure.t > 0.9 && failure.t < 1.0 + 1e-6, "{method:?} failed at t = {}", failure.t);
     }
 }
+
+/// The fit report of a model with measured inputs draws the residuals' cross-correlation with
+/// each input; an input that is constant over the observations has none to draw, and the fit
+/// and its report go on without it.
+#[test]
+fn reports_draw_the_cross_correlation_with_each_varying_input() {
+    let scratch = Scratch::new("equations-ccf");
+    let problem = linear_problem(&scratch, "linear");
+    let text = std::fs::read_to_string(scratch.path("p.toml")).unwrap();
+    let fitted = text.replace("[[experiments]]", "[[parameters]]\nname = \"a\"\ninitial = 1.5\nlower = 0.1\nupper = 10.0\n\n[[experiments]]");
+    let path = scratch.write("fit.toml", &fitted);
+    assert_eq!(problem.experiments[0].inputs.len(), 1);
+    let out = scratch.path("report");
+    let run = cli_support::ident(&scratch.0, &["fit", path.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet", "--starts", "2"]);
+    cli_support::assert_success(&run);
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("### Residual cross-correlation with the measured inputs"), "{report}");
+    assert!(out.join("ccf_run_x_u.svg").exists());
+
+    // The same with the input held at one value: no cross-correlation section, the fit succeeds.
+    scratch.write("u.csv", "t,u\n0,1\n5,1\n");
+    let out = scratch.path("constant");
+    let run = cli_support::ident(&scratch.0, &["fit", path.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet", "--starts", "2"]);
+    cli_support::assert_success(&run);
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(!report.contains("cross-correlation with the measured inputs") && !out.join("ccf_run_x_u.svg").exists());
+}

@@ -106,6 +106,11 @@ pub fn plan(s: &FitSummary) -> Plots {
                 });
                 let inputs = s.equations.iter().flat_map(|eq| eq.inputs.iter().enumerate());
                 for (i, input) in inputs.filter(|(_, row)| row.experiment == exp.name) {
+                    // A constant input (or too few pairs) has no cross-correlation to draw.
+                    let u: Vec<f64> = obs.times.iter().map(|&t| input.at(t)).collect();
+                    if super::goodness::cross_correlation(&obs.residuals, &u, 1).is_none() {
+                        continue;
+                    }
                     items.push(Plot {
                         file: names.unique(&format!("ccf_{stem}_{}", safe(&input.input))),
                         kind: Kind::CrossCorrelation { experiment: e, observable: o, input: i },
