@@ -40,3 +40,19 @@ fn regenerated_comparisons_prefer_the_shipped_models() {
         }
     }
 }
+
+/// The shipped profile of reports/profile-rlc-r2k/: regenerated, R2k's profile still stays open
+/// below (not identifiable from Vc alone) while R1 and L keep closed intervals, as the committed
+/// profile.json and its README say.
+#[test]
+fn the_rlc_profile_still_finds_r2k_not_identifiable() {
+    let path = common::root().join("reports/profile-rlc-r2k/profile.json");
+    let shipped: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let problem = common::load(&common::root().join("problems/compare/ex2-r2k.toml"));
+    let (_, profiles) = fit::profile(&problem, Overrides::default(), &common::quiet, &common::quiet).unwrap();
+    for p in &profiles {
+        let committed = shipped["parameters"].as_array().unwrap().iter().find(|q| q["name"] == p.name.as_str()).unwrap();
+        assert_eq!(Some(p.identifiable), committed["identifiable"].as_bool(), "{}", p.name);
+        assert_eq!(p.identifiable, p.name != "R2k", "{}", p.name);
+    }
+}
