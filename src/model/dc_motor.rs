@@ -160,7 +160,7 @@ mod tests {
     #[test]
     fn eigenvalues_match_models_md() {
         // MODELS.md section 7: -2.002500782, -9.997499218 (10 digits; 1e-5 relative is loose
-        // for a 2x2 but the brief's uniform tolerance for quoted figures). The trace -R/L - b/J =
+        // for a 2x2 but the uniform tolerance of the quoted figures' tests). The trace -R/L - b/J =
         // -12 and determinant (R b + K^2)/(L J) = 20.02 check the pair independently of rounding.
         let m = model();
         let mut j = DMatrix::zeros(2, 2);
