@@ -145,14 +145,15 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 /// Times `f` `repeat` times (at least once) and returns its last value and the median time.
 fn timed<T>(repeat: usize, mut f: impl FnMut() -> Result<T, String>) -> Result<(T, f64), String> {
-    let mut times = Vec::new();
-    let mut last = None;
-    for _ in 0..repeat.max(1) {
+    let clock = Instant::now();
+    let mut last = f()?;
+    let mut times = vec![clock.elapsed().as_secs_f64()];
+    for _ in 1..repeat {
         let clock = Instant::now();
-        last = Some(f()?);
+        last = f()?;
         times.push(clock.elapsed().as_secs_f64());
     }
-    Ok((last.expect("at least one run"), median(times)))
+    Ok((last, median(times)))
 }
 
 #[derive(Debug, thiserror::Error)]

@@ -47,26 +47,13 @@ pub struct Whiteness {
 /// The test of `residuals` (non-finite values, skipped cells, are left out); None for fewer than
 /// 10 residuals or a constant series.
 pub fn ljung_box(residuals: &[f64]) -> Option<Whiteness> {
-    let r: Vec<f64> = residuals.iter().copied().filter(|v| v.is_finite()).collect();
-    let n = r.len();
+    let n = residuals.iter().filter(|v| v.is_finite()).count();
     if n < 10 {
         return None;
     }
-    let mean = r.iter().sum::<f64>() / n as f64;
-    let centred: Vec<f64> = r.iter().map(|v| v - mean).collect();
-    let c0: f64 = centred.iter().map(|v| v * v).sum();
-    if !(c0 > 0.0) {
-        return None;
-    }
     let lags = (n / 5).min(20);
-    let q = (1..=lags)
-        .map(|k| {
-            let ck: f64 = centred[k..].iter().zip(&centred).map(|(a, b)| a * b).sum();
-            let rho = ck / c0;
-            rho * rho / (n - k) as f64
-        })
-        .sum::<f64>()
-        * (n * (n + 2)) as f64;
+    let (rho, _) = autocorrelation(residuals, lags)?;
+    let q = (1..=lags).map(|k| rho[k] * rho[k] / (n - k) as f64).sum::<f64>() * (n * (n + 2)) as f64;
     let p_value = chi_square_sf(q, lags as f64);
     Some(Whiteness { lags, q, p_value, white: p_value >= 0.05 })
 }
@@ -82,7 +69,21 @@ pub const ACF_Z99: f64 = 2.575_829_303_548_901;
 /// in Ljung-Box above), with their count n. None for fewer than two residuals or a constant series;
 /// lags beyond n - 1 are left out.
 pub fn autocorrelation(residuals: &[f64], max_lag: usize) -> Option<(Vec<f64>, usize)> {
-    autocorrelation_of(residuals, max_lag)
+    let r: Vec<f64> = residuals.iter().copied().filter(|v| v.is_finite()).collect();
+    let n = r.len();
+    if n < 2 {
+        return None;
+    }
+    let mean = r.iter().sum::<f64>() / n as f64;
+    let centred: Vec<f64> = r.iter().map(|v| v - mean).collect();
+    let c0: f64 = centred.iter().map(|v| v * v).sum();
+    if !(c0 > 0.0) {
+        return None;
+    }
+    let rho = (0..=max_lag.min(n - 1))
+        .map(|k| centred[k..].iter().zip(&centred).map(|(a, b)| a * b).sum::<f64>() / c0)
+        .collect();
+    Some((rho, n))
 }
 
 /// The sample cross-correlation r_eu(k) = sum_t e_(t+k) u_t / sqrt(sum e^2 sum u^2) of residuals
@@ -118,24 +119,6 @@ pub fn cross_correlation(residuals: &[f64], input: &[f64], max_lag: usize) -> Op
         })
         .collect();
     Some((r, n))
-}
-
-fn autocorrelation_of(residuals: &[f64], max_lag: usize) -> Option<(Vec<f64>, usize)> {
-    let r: Vec<f64> = residuals.iter().copied().filter(|v| v.is_finite()).collect();
-    let n = r.len();
-    if n < 2 {
-        return None;
-    }
-    let mean = r.iter().sum::<f64>() / n as f64;
-    let centred: Vec<f64> = r.iter().map(|v| v - mean).collect();
-    let c0: f64 = centred.iter().map(|v| v * v).sum();
-    if !(c0 > 0.0) {
-        return None;
-    }
-    let rho = (0..=max_lag.min(n - 1))
-        .map(|k| centred[k..].iter().zip(&centred).map(|(a, b)| a * b).sum::<f64>() / c0)
-        .collect();
-    Some((rho, n))
 }
 
 /// P(X > x) for X chi-square with k degrees of freedom: the regularised upper incomplete gamma

@@ -439,8 +439,39 @@ fn autocorrelation(s: &FitSummary, e: usize, o: usize) -> Result<String, String>
     let low = rho.iter().fold(-band, |m, &r| m.min(r)).min(-0.2) * 1.1;
     let (y0, y1) = (low, 1.1);
     let title = format!("{}: {}, residual autocorrelation (n = {n})", exp.name, obs.output);
+    let stems: Vec<(f64, f64)> = rho.iter().enumerate().map(|(k, &r)| (k as f64, r)).collect();
+    correlation_stems(Stems {
+        title: &title,
+        x_label: "lag (samples)",
+        y_label: "autocorrelation",
+        x_range: (x0, x1),
+        y_range: (y0, y1),
+        stems: &stems,
+        band,
+        band_label: "99% band of white noise",
+        // Lag 0 is 1 by definition, never a finding.
+        from_lag: 1.0,
+    })
+}
+
+/// A correlation against lag as stems with the band +-`band`; stems at lags from `from_lag` on
+/// that leave the band are drawn red.
+struct Stems<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    stems: &'a [(f64, f64)],
+    band: f64,
+    band_label: &'a str,
+    from_lag: f64,
+}
+
+fn correlation_stems(p: Stems) -> Result<String, String> {
+    let ((x0, x1), (y0, y1), band) = (p.x_range, p.y_range, p.band);
     canvas(|root| {
-        let mut chart = axes(root, &title, (x0..x1, y0..y1), ("lag (samples)", "autocorrelation"), (2, 2))?;
+        let mut chart = axes(root, p.title, (x0..x1, y0..y1), (p.x_label, p.y_label), (2, 2))?;
         chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
         for sign in [1.0, -1.0] {
             let series = chart
@@ -448,18 +479,18 @@ fn autocorrelation(s: &FitSummary, e: usize, o: usize) -> Result<String, String>
                 .map_err(message)?;
             if sign > 0.0 {
                 series
-                    .label(format!("±2.576/√n = ±{}: 99% band of white noise", sig(band, 3)))
+                    .label(format!("±2.576/√n = ±{}: {}", sig(band, 3), p.band_label))
                     .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(1)));
             }
         }
-        for (k, &r) in rho.iter().enumerate() {
-            let colour = if k > 0 && r.abs() > band { RED_ } else { BLUE_ };
-            chart.draw_series(LineSeries::new([(k as f64, 0.0), (k as f64, r)], colour.stroke_width(3))).map_err(message)?;
+        for &(k, r) in p.stems {
+            let colour = if k >= p.from_lag && r.abs() > band { RED_ } else { BLUE_ };
+            chart.draw_series(LineSeries::new([(k, 0.0), (k, r)], colour.stroke_width(3))).map_err(message)?;
         }
         chart
-            .draw_series(rho.iter().enumerate().map(|(k, &r)| Circle::new((k as f64, r), 3, BLUE_.filled())))
+            .draw_series(p.stems.iter().map(|&(k, r)| Circle::new((k, r), 3, BLUE_.filled())))
             .map_err(message)?
-            .label("autocorrelation")
+            .label(p.y_label)
             .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
         legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
@@ -481,29 +512,17 @@ fn cross_correlation(s: &FitSummary, e: usize, o: usize, i: usize) -> Result<Str
     let low = r.iter().fold(-band, |m, p| m.min(p.1)).min(-0.2) * 1.1;
     let high = r.iter().fold(band, |m, p| m.max(p.1)).max(0.2) * 1.1;
     let title = format!("{}: {} residuals against input {} (n = {n})", exp.name, obs.output, input.input);
-    canvas(|root| {
-        let mut chart = axes(root, &title, (x0..x1, low..high), ("lag (samples; > 0: input leads)", "cross-correlation"), (2, 2))?;
-        chart.draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.stroke_width(1))).map_err(message)?;
-        for sign in [1.0, -1.0] {
-            let series = chart
-                .draw_series(LineSeries::new([(x0, sign * band), (x1, sign * band)], RED_.stroke_width(1)))
-                .map_err(message)?;
-            if sign > 0.0 {
-                series
-                    .label(format!("±2.576/√n = ±{}: 99% band", sig(band, 3)))
-                    .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED_.stroke_width(1)));
-            }
-        }
-        for &(k, v) in &r {
-            let colour = if v.abs() > band { RED_ } else { BLUE_ };
-            chart.draw_series(LineSeries::new([(k as f64, 0.0), (k as f64, v)], colour.stroke_width(3))).map_err(message)?;
-        }
-        chart
-            .draw_series(r.iter().map(|&(k, v)| Circle::new((k as f64, v), 3, BLUE_.filled())))
-            .map_err(message)?
-            .label("cross-correlation")
-            .legend(|(x, y)| Circle::new((x, y), 3, BLUE_.filled()));
-        legend(&mut chart, SeriesLabelPosition::UpperRight)
+    let stems: Vec<(f64, f64)> = r.iter().map(|&(k, v)| (k as f64, v)).collect();
+    correlation_stems(Stems {
+        title: &title,
+        x_label: "lag (samples; > 0: input leads)",
+        y_label: "cross-correlation",
+        x_range: (x0, x1),
+        y_range: (low, high),
+        stems: &stems,
+        band,
+        band_label: "99% band",
+        from_lag: f64::NEG_INFINITY,
     })
 }
 
