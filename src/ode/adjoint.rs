@@ -25,13 +25,16 @@
 //! the later steps and samples) and `Kbar_i` (from the samples' interpolants and from the next
 //! step, whose K_1 is this step's K_7), the stages are undone from the last to the second:
 //!
-//!     W_i     = Zbar_i + f_x(Z_i)^T Kbar_i
-//!     bbar_i  = (I - h a_ii f_x(Z_i)^T)^-1 W_i           (bbar_i = W_i for an explicit stage)
-//!     pbar   += f_p(Z_i)^T (h a_ii bbar_i + Kbar_i)
-//!     ybar   += bbar_i,   Kbar_j += h a_ij bbar_i  (j < i)
+//!     lambda_i = (I - h a_ii f_x(Z_i)^T)^-1 (Kbar_i + h a_ii Zbar_i)   (= Kbar_i if explicit)
+//!     bbar_i   = Zbar_i + f_x(Z_i)^T lambda_i
+//!     pbar    += f_p(Z_i)^T lambda_i
+//!     ybar    += bbar_i,   Kbar_j += h a_ij bbar_i  (j < i)
 //!
-//! The transposed stage matrix uses the exact Jacobian at the stage, so the solve is exact (the
-//! forward's Newton converged to that stage equation; its frozen Jacobian only sped it up). A
+//! (lambda_i is h a_ii bbar_i + Kbar_i: written so, one transposed product `Model::rhs_vjp`
+//! gives both f_x^T lambda_i and f_p^T lambda_i.) The transposed stage matrix is that of the
+//! exact Jacobian at the stage, so the solve is exact (the forward's Newton converged to that
+//! stage equation; its frozen Jacobian only sped it up); see [`TransposedStages`] for how its
+//! factorisation is reused without reloading J when J does not move. A
 //! sample inside a step is a fixed linear combination of the step's quantities (dopri5's
 //! continuous extension of the stages, esdirk5's Hermite interpolant of y and f at the step ends
 //! and the previous step's start), so its adjoint is spread over those quantities with the same
@@ -176,6 +179,20 @@ impl Coefficients {
 /// sensitivities): `mu` holds, per sample time, the derivative of the objective with respect to
 /// every output (n_outputs values, states first), `states` the sampled states of the same solve.
 pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states: &[f64], mu: &[f64]) -> Result<AdjointGradient, IntegrationError> {
+    sweep(tape, model, p, t_out, states, mu, true)
+}
+
+/// The sweep; `reuse_factorisation` false loads the exact Jacobian at every implicit stage (what
+/// the reuse is tested against).
+fn sweep(
+    tape: &Tape,
+    model: &dyn Model,
+    p: &[f64],
+    t_out: &[f64],
+    states: &[f64],
+    mu: &[f64],
+    reuse_factorisation: bool,
+) -> Result<AdjointGradient, IntegrationError> {
     let n = tape.n;
     let np = p.len();
     let n_out = model.info().n_outputs();
@@ -205,9 +222,8 @@ pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states
     let mut z = vec![0.0; n];
     let mut w = vec![0.0; n];
     let mut lam = vec![0.0; n];
-    let mut transposed = coef.implicit.then(|| NewtonMatrix::new(n, model.sparsity().transposed()));
-    // The (h gamma, J^T) of the factorisation held by `transposed`.
-    let mut factored: Option<(f64, Vec<f64>)> = None;
+    let mut rhs = vec![0.0; n];
+    let mut transposed = coef.implicit.then(|| TransposedStages::new(model, n, !reuse_factorisation));
     let mut next_sample = tape.samples.len();
     let fail = |t: f64, reason: FailureReason, stats: Stats| IntegrationError { t, reason, stats };
 
@@ -283,35 +299,22 @@ pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states
             let kb = &kbar[i * n..(i + 1) * n];
             let hg = h * coef.a[i][i];
             match transposed.as_mut() {
-                Some(matrix) if hg != 0.0 => {
-                    // W = Zbar + J^T Kbar, then (I - h gamma J^T) bbar = W; pbar from
-                    // f_p^T (h gamma bbar + Kbar).
-                    stats.jac_evals += 1;
-                    if !matrix.load_transposed_jacobian(model, ti, &z, p) {
-                        return Err(fail(ti, FailureReason::NonFinite, stats));
+                Some(stages) if hg != 0.0 => {
+                    // lambda = h gamma bbar + Kbar solves (I - h gamma J^T) lambda = Kbar +
+                    // h gamma Zbar, and bbar = Zbar + J^T lambda: one transposed product gives
+                    // J^T lambda and f_p^T lambda together.
+                    for ((r, &kv), &zv) in rhs.iter_mut().zip(kb).zip(&w) {
+                        *r = kv + hg * zv;
                     }
-                    matrix.jacobian_product(kb, &mut lam);
-                    add(&mut w, 1.0, &lam);
-                    // A model linear in x has the same J at every stage: its factorisation for
-                    // the same h gamma is the one already made.
-                    if factored.as_ref().is_none_or(|(h0, j0)| *h0 != hg || j0.as_slice() != matrix.jacobian_entries()) {
-                        stats.factorizations += 1;
-                        if matrix.factor(hg).is_err() {
-                            return Err(fail(ti, FailureReason::SingularMatrix, stats));
-                        }
-                        factored = Some((hg, matrix.jacobian_entries().to_vec()));
-                    }
-                    matrix.solve(&mut w);
-                    for ((l, &wv), &kv) in lam.iter_mut().zip(&w).zip(kb) {
-                        *l = hg * wv + kv;
-                    }
-                    model.rhs_vjp(ti, &z, p, &lam, &mut [], &mut pbar);
+                    stages
+                        .solve(model, ti, &z, p, hg, &rhs, &mut lam, &mut w, &mut pbar, &mut stats)
+                        .map_err(|reason| fail(ti, reason, stats))?;
                 }
                 _ => {
                     model.rhs_vjp(ti, &z, p, kb, &mut w, &mut pbar);
+                    stats.jvp_evals += 1;
                 }
             }
-            stats.jvp_evals += 1;
             if !w.iter().all(|v| v.is_finite()) {
                 return Err(fail(ti, FailureReason::NonFinite, stats));
             }
@@ -344,6 +347,124 @@ pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states
         return Err(fail(t_out.first().copied().unwrap_or(0.0), FailureReason::NonFinite, stats));
     }
     Ok(AdjointGradient { x0: x0bar, p: pbar, stats })
+}
+
+/// The transposed systems `(I - h gamma J(t_i, Z_i)^T) lambda = r` of the implicit stages.
+///
+/// Each needs the exact Jacobian at its stage, but a model linear in the states (the nozzle
+/// without radiation, the motor drive) has the same J at every stage, and loading it costs
+/// several evaluations of f while the transposed product that the stage takes anyway costs one.
+/// So the factorisation of the last loaded J is tried first, with the step's h gamma, and
+/// checked by the residual that product gives for free: accepted if it is at the level of
+/// rounding, else the exact J is loaded at the stage and the solution corrected with it, and from
+/// then on every stage loads its own J (the model's Jacobian moves with the state).
+struct TransposedStages {
+    matrix: NewtonMatrix,
+    /// h gamma of the factorisation held, and the J^T entries it was made from.
+    factored: Option<(f64, Vec<f64>)>,
+    /// Set once a stale factorisation failed its residual check.
+    jacobian_moves: bool,
+    residual: Vec<f64>,
+    correction: Vec<f64>,
+}
+
+/// A stage solution is accepted from a stale factorisation when its residual is below this
+/// fraction of the right-hand side: rounding in the band LU and in the residual itself leaves
+/// about 1e-15, a wrong J or h gamma far more.
+const STAGE_RESIDUAL: f64 = 1e-12;
+
+impl TransposedStages {
+    fn new(model: &dyn Model, n: usize, jacobian_moves: bool) -> TransposedStages {
+        TransposedStages {
+            matrix: NewtonMatrix::new(n, model.sparsity().transposed()),
+            factored: None,
+            jacobian_moves,
+            residual: vec![0.0; n],
+            correction: vec![0.0; n],
+        }
+    }
+
+    /// Loads J^T at the stage; refactors unless the factorisation held is of the same matrix.
+    fn load_exact(&mut self, model: &dyn Model, ti: f64, z: &[f64], p: &[f64], hg: f64, stats: &mut Stats) -> Result<(), FailureReason> {
+        stats.jac_evals += 1;
+        if !self.matrix.load_transposed_jacobian(model, ti, z, p) {
+            return Err(FailureReason::NonFinite);
+        }
+        if self.factored.as_ref().is_none_or(|(h0, j0)| *h0 != hg || j0.as_slice() != self.matrix.jacobian_entries()) {
+            self.factor(hg, stats)?;
+        }
+        Ok(())
+    }
+
+    fn factor(&mut self, hg: f64, stats: &mut Stats) -> Result<(), FailureReason> {
+        stats.factorizations += 1;
+        self.matrix.factor(hg).map_err(|_| FailureReason::SingularMatrix)?;
+        match self.factored.as_mut() {
+            Some((h0, j0)) => {
+                *h0 = hg;
+                j0.copy_from_slice(self.matrix.jacobian_entries());
+            }
+            None => self.factored = Some((hg, self.matrix.jacobian_entries().to_vec())),
+        }
+        Ok(())
+    }
+
+    /// Solves for `lambda`, sets `gx = zbar + J^T lambda` (`gx` holds zbar on entry) and adds
+    /// `f_p^T lambda` to `gp`.
+    #[allow(clippy::too_many_arguments)]
+    fn solve(
+        &mut self,
+        model: &dyn Model,
+        ti: f64,
+        z: &[f64],
+        p: &[f64],
+        hg: f64,
+        r: &[f64],
+        lambda: &mut [f64],
+        gx: &mut [f64],
+        gp: &mut [f64],
+        stats: &mut Stats,
+    ) -> Result<(), FailureReason> {
+        let exact = self.jacobian_moves || self.factored.is_none();
+        if exact {
+            self.load_exact(model, ti, z, p, hg, stats)?;
+        } else if self.factored.as_ref().is_some_and(|(h0, _)| *h0 != hg) {
+            self.factor(hg, stats)?;
+        }
+        lambda.copy_from_slice(r);
+        self.matrix.solve(lambda);
+        // gx arrives holding zbar; J^T lambda is what the product adds to it.
+        self.residual.copy_from_slice(gx);
+        model.rhs_vjp(ti, z, p, lambda, gx, gp);
+        stats.jvp_evals += 1;
+        if exact {
+            return Ok(());
+        }
+        // r - (lambda - h gamma J^T lambda), with J^T lambda = gx - zbar.
+        let mut worst: f64 = 0.0;
+        let mut scale: f64 = 0.0;
+        for (((res, &ri), &li), &gi) in self.residual.iter_mut().zip(r).zip(lambda.iter()).zip(gx.iter()) {
+            *res = ri - li + hg * (gi - *res);
+            worst = worst.max(res.abs());
+            scale = scale.max(ri.abs());
+        }
+        // (A NaN is accepted here and caught by the caller's finiteness check.)
+        if !(worst > STAGE_RESIDUAL * scale) {
+            return Ok(());
+        }
+        // The Jacobian moved: correct with the exact one at this stage (linear in lambda, so
+        // the correction's products add to gx and gp).
+        self.jacobian_moves = true;
+        self.load_exact(model, ti, z, p, hg, stats)?;
+        self.correction.copy_from_slice(&self.residual);
+        self.matrix.solve(&mut self.correction);
+        for (l, c) in lambda.iter_mut().zip(&self.correction) {
+            *l += c;
+        }
+        model.rhs_vjp(ti, z, p, &self.correction, gx, gp);
+        stats.jvp_evals += 1;
+        Ok(())
+    }
 }
 
 /// `a += c b`.
@@ -392,5 +513,70 @@ fn hermite_weights(theta: f64, quintic: Option<f64>) -> HermiteWeights {
         f1: omega[1],
         y_prev: omega[2],
         f_prev: omega[3],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ode::test_problems::{heat, van_der_pol, Heat};
+    use crate::ode::{simulate_for_adjoint, OdeProblem, SolverOptions};
+
+    fn sweep_both_ways(model: &dyn Model, p: &[f64], x0: &[f64], t_out: &[f64], mu: &[f64], rtol: f64) -> [AdjointGradient; 2] {
+        let problem = OdeProblem { model, p, t0: 0.0, x0, t_out, sensitivities: None };
+        let options = SolverOptions { rtol, atol: rtol * 1e-6, ..SolverOptions::default() };
+        let (trajectory, tape) = simulate_for_adjoint(&problem, Method::Esdirk5, &options).unwrap();
+        [true, false].map(|reuse| sweep(&tape, model, p, t_out, &trajectory.states, mu, reuse).unwrap())
+    }
+
+    fn relative_difference(a: &[f64], b: &[f64]) -> f64 {
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
+    }
+
+    /// The heat equation started on its slowest mode phi stays on it, x(t) = e^(lambda t) phi
+    /// with lambda proportional to D. With mu_k = phi at every sample, Phi = sum_k e^(lambda t_k)
+    /// |phi|^2, so dPhi/dD = sum_k t_k (lambda / D) e^(lambda t_k) |phi|^2 and (J symmetric,
+    /// phi its eigenvector) dPhi/dx0 = sum_k e^(lambda t_k) phi. At rtol 1e-9 the solution's
+    /// global error is a few rtol relative; 1e-6 leaves a wide margin and still fails a sweep
+    /// that mishandled a stage. The sweep reuses one factorisation (J is constant): it loads J
+    /// once and agrees with the sweep that loads it at every stage to rounding.
+    #[test]
+    fn heat_mode_gradient_matches_its_closed_form_with_one_jacobian() {
+        let (n, d) = (20, 1.0);
+        let model = heat(n);
+        let phi: Vec<f64> = (0..n).map(|i| Heat::mode(n, i)).collect();
+        let lambda = Heat::eigenvalue(n, d);
+        let t_out: Vec<f64> = (1..=20).map(|k| 0.05 * k as f64).collect();
+        let mu: Vec<f64> = t_out.iter().flat_map(|_| phi.iter().copied()).collect();
+        let [reused, exact] = sweep_both_ways(model.as_ref(), &[d], &phi, &t_out, &mu, 1e-9);
+
+        let norm2: f64 = phi.iter().map(|v| v * v).sum();
+        let d_d: f64 = t_out.iter().map(|&t| t * lambda / d * (lambda * t).exp() * norm2).sum();
+        let decay: f64 = t_out.iter().map(|&t| (lambda * t).exp()).sum();
+        let d_x0: Vec<f64> = phi.iter().map(|v| decay * v).collect();
+        let err_p = (reused.p[0] - d_d).abs() / d_d.abs();
+        let err_x0 = relative_difference(&reused.x0, &d_x0);
+        let diff = relative_difference(&reused.p, &exact.p).max(relative_difference(&reused.x0, &exact.x0));
+        println!("dD {err_p:.1e}, dx0 {err_x0:.1e}, reuse vs exact {diff:.1e}; {:?} vs {:?}", reused.stats, exact.stats);
+        assert!(err_p < 1e-6 && err_x0 < 1e-6, "dPhi/dD off by {err_p:e}, dPhi/dx0 by {err_x0:e}");
+        assert_eq!(reused.stats.jac_evals, 1, "{:?}", reused.stats);
+        assert!(exact.stats.jac_evals > reused.stats.steps, "{:?}", exact.stats);
+        assert!(diff < 1e-11, "reused factorisation differs from exact stages by {diff:e}");
+    }
+
+    /// Van der Pol's Jacobian moves with the state: the stale factorisation fails its residual
+    /// check, the sweep corrects with the exact Jacobian and from then on loads it at every
+    /// stage, agreeing with the sweep that always did to rounding.
+    #[test]
+    fn a_moving_jacobian_is_detected_and_loaded_at_every_stage() {
+        let model = van_der_pol();
+        let t_out: Vec<f64> = (1..=10).map(|k| 0.1 * k as f64).collect();
+        let mu: Vec<f64> = t_out.iter().flat_map(|_| [1.0, 1e-3]).collect();
+        let [reused, exact] = sweep_both_ways(model.as_ref(), &[1000.0], &[2.0, -0.66], &t_out, &mu, 1e-7);
+        println!("{:?} vs {:?}", reused.stats, exact.stats);
+        assert!(reused.stats.jac_evals + 5 >= exact.stats.jac_evals, "{:?} vs {:?}", reused.stats, exact.stats);
+        let diff = relative_difference(&reused.p, &exact.p).max(relative_difference(&reused.x0, &exact.x0));
+        assert!(diff < 1e-10, "corrected stages differ from exact ones by {diff:e}");
     }
 }

@@ -248,26 +248,6 @@ impl NewtonMatrix {
         &self.jacobian
     }
 
-    /// `out = A v` for the loaded matrix A (J, or J^T when loaded transposed).
-    pub fn jacobian_product(&self, v: &[f64], out: &mut [f64]) {
-        let n = self.n;
-        match self.layout {
-            Layout::Dense => {
-                for (o, row) in out.iter_mut().zip(self.jacobian.chunks_exact(n.max(1))) {
-                    *o = row.iter().zip(v).map(|(a, b)| a * b).sum();
-                }
-            }
-            Layout::Band { kl, ku, .. } => {
-                let width = kl + ku + 1;
-                for (i, o) in out.iter_mut().enumerate().take(n) {
-                    let lo = i.saturating_sub(kl);
-                    let hi = (i + ku).min(n - 1);
-                    *o = (lo..=hi).map(|j| self.jacobian[i * width + (j + kl - i)] * v[j]).sum();
-                }
-            }
-        }
-    }
-
     fn load(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64], transpose: bool) -> bool {
         self.jacobian.iter_mut().for_each(|v| *v = 0.0);
         let n = self.n;
