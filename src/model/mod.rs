@@ -281,6 +281,15 @@ pub trait Equations: Send + Sync + 'static {
     fn breakpoints(&self, _p: &[f64]) -> Vec<f64> {
         Vec::new()
     }
+
+    /// `gx += f_x^T lambda` and `gp += f_p^T lambda` (an empty slice: not wanted) by a reverse
+    /// pass written out by hand, for a model whose transposed product is the adjoint's inner loop
+    /// and whose taped sweep costs many evaluations of f. Returns false, the default, to leave it
+    /// to the taped sweep, which is always right and is what a hand-written pass is tested
+    /// against.
+    fn rhs_vjp(&self, _t: f64, _x: &[f64], _p: &[f64], _lambda: &[f64], _gx: &mut [f64], _gp: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// Adapter: any [`Equations`] is a [`Model`], with derivatives by forward-mode AD (dual
@@ -290,6 +299,30 @@ pub struct BuiltIn<E: Equations>(pub E);
 impl<E: Equations> BuiltIn<E> {
     pub fn boxed(e: E) -> Box<dyn Model> {
         Box::new(BuiltIn(e))
+    }
+}
+
+
+/// `gx += f_x^T lambda`, `gp += f_p^T lambda` by one reverse sweep over the taped equations.
+pub fn taped_rhs_vjp<E: Equations>(e: &E, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
+    let n = x.len();
+    let values: Vec<f64> = x.iter().chain(p).copied().collect();
+    let mut g = vec![0.0; values.len()];
+    reverse::gradient(
+        &values,
+        |v| {
+            let (xr, pr) = v.split_at(n);
+            let mut out = vec![Rev::constant(0.0); n];
+            e.rhs(t, xr, pr, &mut out);
+            out.into_iter().zip(lambda.iter().copied()).collect()
+        },
+        &mut g,
+    );
+    for (a, b) in gx.iter_mut().zip(&g[..n]) {
+        *a += b;
+    }
+    for (a, b) in gp.iter_mut().zip(&g[n..]) {
+        *a += b;
     }
 }
 
@@ -476,25 +509,10 @@ impl<E: Equations> Model for BuiltIn<E> {
     }
 
     fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
-        let n = x.len();
-        let values: Vec<f64> = x.iter().chain(p).copied().collect();
-        let mut g = vec![0.0; values.len()];
-        reverse::gradient(
-            &values,
-            |v| {
-                let (xr, pr) = v.split_at(n);
-                let mut out = vec![Rev::constant(0.0); n];
-                self.0.rhs(t, xr, pr, &mut out);
-                out.into_iter().zip(lambda.iter().copied()).collect()
-            },
-            &mut g,
-        );
-        for (a, b) in gx.iter_mut().zip(&g[..n]) {
-            *a += b;
+        if self.0.rhs_vjp(t, x, p, lambda, gx, gp) {
+            return;
         }
-        for (a, b) in gp.iter_mut().zip(&g[n..]) {
-            *a += b;
-        }
+        taped_rhs_vjp(&self.0, t, x, p, lambda, gx, gp);
     }
 
     fn outputs_vjp(&self, t: f64, x: &[f64], p: &[f64], mu: &[f64], gx: &mut [f64], gp: &mut [f64]) {

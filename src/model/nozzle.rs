@@ -19,6 +19,7 @@
 
 use num_dual::DualNum;
 
+use super::reverse::{self, Rev};
 use super::{
     BuiltIn, Constants, Equations, Model, ModelError, ModelInfo, OptionKind, OptionSpec, OptionValue, Options, Quantity,
     Settings, Sparsity,
@@ -300,6 +301,49 @@ impl Nozzle {
     }
 }
 
+impl Nozzle {
+    /// The outer flow's part of the reverse pass: `q_bar` times the derivatives of q_out with
+    /// respect to T4_n (into `gx`, unless empty), R_o (into `r_bar`) and, radiating, eps and Fv
+    /// (into `gp`, unless empty).
+    #[allow(clippy::too_many_arguments)]
+    fn outer_surface_vjp(&self, t4n: f64, r_o: f64, p: &[f64], q_bar: f64, gx: &mut [f64], r_bar: &mut f64, gp: &mut [f64]) {
+        let last = 2 * self.at.n - 1;
+        match self.outer {
+            Outer::Fixed => {
+                // q_out = (T4_n - To) / R_o.
+                let s = q_bar / r_o;
+                if !gx.is_empty() {
+                    gx[last] += s;
+                }
+                *r_bar = -s * (t4n - self.t_out) / r_o;
+            }
+            Outer::Radiation => {
+                let eps = self.at.eps;
+                let mut g = [0.0; 4];
+                reverse::gradient(
+                    &[t4n, r_o, p[eps], p[eps + 1]],
+                    |v| {
+                        let mut pr: Vec<Rev> = p.iter().map(|&value| Rev::constant(value)).collect();
+                        pr[eps] = v[2];
+                        pr[eps + 1] = v[3];
+                        let (_, q_out) = self.outer_surface(v[0], v[1], &pr);
+                        vec![(q_out, q_bar)]
+                    },
+                    &mut g,
+                );
+                if !gx.is_empty() {
+                    gx[last] += g[0];
+                }
+                *r_bar = g[1];
+                if !gp.is_empty() {
+                    gp[eps] += g[2];
+                    gp[eps + 1] += g[3];
+                }
+            }
+        }
+    }
+}
+
 /// Root Ts between To and T4 of g(Ts) = (T4 - Ts) G - a (Ts^4 - To^4), over dual numbers.
 ///
 /// The root is found in f64 on the real parts; then ONE Newton step taken in dual arithmetic at
@@ -404,6 +448,77 @@ impl Equations for Nozzle {
         y[7] = ts;
     }
 
+    /// The chain's reverse pass by hand: the adjoint of a field problem calls this at every
+    /// stage of every step, and the taped sweep records some ten operations per node for it
+    /// (about twelve evaluations of f at 200 nodes; this pass costs about one). The radiating
+    /// surface's root, the one nonlinear piece, is differentiated by the tape on its own.
+    fn rhs_vjp(&self, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) -> bool {
+        let at = &self.at;
+        let n = at.n;
+        let m = 2 * n;
+        let r = self.resistances(p);
+        let cap_const = [self.area * self.l2 / n as f64, self.area * self.l4 / n as f64];
+        let cap = [p[at.rho2] * p[at.c2] * cap_const[0], p[at.rho4] * p[at.c4] * cap_const[1]];
+        let inv_cap = [1.0 / cap[0], 1.0 / cap[1]];
+        let layer = |i: usize| usize::from(i >= n);
+        let (_, q_out) = self.outer_surface(x[m - 1], r[m], p);
+        // Link i carries q_i from node i - 1 to node i (node -1 the inner wall, node 2n the
+        // outer one); dx_i = (q_i - q_(i+1)) / cap_i.
+        let mut rbar = vec![0.0; m + 1];
+        // sum over a layer's nodes of lambda_i (q_i - q_(i+1)), for d/dcap = -that / cap^2.
+        let mut flow_sum = [0.0; 2];
+        let mut upstream = self.inner_temperature(t);
+        let mut inv_r = 1.0 / r[0];
+        let mut q_i = (upstream - x[0]) * inv_r;
+        let mut out_of = 0.0;
+        for i in 0..m {
+            // q_i enters dx_i with +1/cap_i and dx_(i-1) with -1/cap_(i-1).
+            let into = lambda[i] * inv_cap[layer(i)];
+            let s = (into - out_of) * inv_r;
+            if !gx.is_empty() {
+                if i > 0 {
+                    gx[i - 1] += s;
+                }
+                gx[i] -= s;
+            }
+            rbar[i] = -s * q_i;
+            upstream = x[i];
+            let q_next = if i + 1 < m {
+                inv_r = 1.0 / r[i + 1];
+                (upstream - x[i + 1]) * inv_r
+            } else {
+                q_out
+            };
+            flow_sum[layer(i)] += lambda[i] * (q_i - q_next);
+            out_of = into;
+            q_i = q_next;
+        }
+        self.outer_surface_vjp(x[m - 1], r[m], p, -out_of, gx, &mut rbar[m], gp);
+        let cap_bar = [-flow_sum[0] * inv_cap[0] * inv_cap[0], -flow_sum[1] * inv_cap[1] * inv_cap[1]];
+        if gp.is_empty() {
+            return true;
+        }
+        // The resistances: link 0 = l1/(k1 A) + h2_1, link i = h2_i + h2_(i+1), link n =
+        // h2_n + R3 + h4_1, ..., link 2n = h4_n + l5/(k5 A); a half cell h = c/k has dh/dk = -h/k.
+        let k1 = p[at.k1];
+        gp[at.k1] -= rbar[0] * self.l1 / (k1 * k1 * self.area);
+        let k5 = p[at.k5];
+        gp[at.k5] -= rbar[m] * self.l5 / (k5 * k5 * self.area);
+        gp[at.r3] += rbar[n];
+        let (c2, c4) = (self.half_cell(self.l2, 1.0), self.half_cell(self.l4, 1.0));
+        for j in 0..n {
+            let inv_k2 = 1.0 / p[at.k2_of(j)];
+            gp[at.k2_of(j)] -= (rbar[j] + rbar[j + 1]) * c2 * inv_k2 * inv_k2;
+            let inv_k4 = 1.0 / p[at.k4_of(j)];
+            gp[at.k4_of(j)] -= (rbar[n + j] + rbar[n + j + 1]) * c4 * inv_k4 * inv_k4;
+        }
+        gp[at.rho2] += cap_bar[0] * p[at.c2] * cap_const[0];
+        gp[at.c2] += cap_bar[0] * p[at.rho2] * cap_const[0];
+        gp[at.rho4] += cap_bar[1] * p[at.c4] * cap_const[1];
+        gp[at.c4] += cap_bar[1] * p[at.rho4] * cap_const[1];
+        true
+    }
+
     fn sparsity(&self) -> Sparsity {
         // Each node exchanges heat with its two chain neighbours only; the radiating surface
         // depends on T4_n alone, so it stays on the diagonal.
@@ -420,6 +535,7 @@ impl Equations for Nozzle {
 mod tests {
     use super::*;
     use crate::model::fd::max_rel_error;
+    use crate::model::taped_rhs_vjp;
     use nalgebra::DMatrix;
 
     fn options(outer: &str, nodes: i64, conductivity: &str) -> Options {
@@ -493,6 +609,47 @@ mod tests {
     /// Parameters off their defaults (and, per cell, different from cell to cell).
     fn test_parameters(m: &dyn Model) -> Vec<f64> {
         m.info().default_parameters().iter().enumerate().map(|(i, v)| v * (1.0 + 0.03 * i as f64)).collect()
+    }
+
+    /// The hand-written reverse pass against the taped sweep of the same equations, over both
+    /// outer walls, one to seven nodes, both conductivity layouts, during and after the ramp, and
+    /// with either product skipped. The same derivatives summed in another order: equal to
+    /// rounding of the sums.
+    #[test]
+    fn hand_written_transposed_product_matches_the_taped_one() {
+        for outer in ["fixed", "radiation"] {
+            for nodes in [1, 2, 7] {
+                for conductivity in ["per_layer", "per_cell"] {
+                    let nozzle = Nozzle::new(&options(outer, nodes, conductivity), &Constants::new()).unwrap();
+                    let m = model(outer, nodes, conductivity);
+                    let p = test_parameters(m.as_ref());
+                    for x in test_states(nodes as usize) {
+                        let lambda: Vec<f64> = (0..x.len()).map(|i| 1.0 - 0.37 * i as f64).collect();
+                        for t in [0.3, 2.0] {
+                            let (mut want_x, mut want_p) = (vec![0.0; x.len()], vec![0.0; p.len()]);
+                            taped_rhs_vjp(&nozzle, t, &x, &p, &lambda, &mut want_x, &mut want_p);
+                            let (mut gx, mut gp) = (vec![0.0; x.len()], vec![0.0; p.len()]);
+                            assert!(Equations::rhs_vjp(&nozzle, t, &x, &p, &lambda, &mut gx, &mut gp));
+                            let (mut gx_only, mut gp_only) = (vec![0.0; x.len()], vec![0.0; p.len()]);
+                            Equations::rhs_vjp(&nozzle, t, &x, &p, &lambda, &mut gx_only, &mut []);
+                            Equations::rhs_vjp(&nozzle, t, &x, &p, &lambda, &mut [], &mut gp_only);
+                            // Compared as derivatives with respect to relative changes (times
+                            // the value), so that R3 at 7e-4 and rho2 at 8900 count alike.
+                            let close = |got: &[f64], want: &[f64], values: &[f64], what: &str| {
+                                let size = want.iter().zip(values).fold(0.0f64, |a, (w, v)| a.max((w * v).abs()));
+                                for (i, ((g, w), v)) in got.iter().zip(want).zip(values).enumerate() {
+                                    assert!(((g - w) * v).abs() <= 1e-12 * size, "{outer} {nodes} {conductivity} t={t} {what}[{i}]: {g} vs {w}");
+                                }
+                            };
+                            close(&gx, &want_x, &x, "f_x^T lambda");
+                            close(&gp, &want_p, &p, "f_p^T lambda");
+                            close(&gx_only, &want_x, &x, "f_x^T lambda alone");
+                            close(&gp_only, &want_p, &p, "f_p^T lambda alone");
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]
