@@ -21,7 +21,10 @@
 //! differ by about the integration error. A solve of N steps commits N local errors of at most
 //! rtol each, of random sign, so its global error grows like sqrt(N) rtol; the comparison allows
 //! `TOL_EXACT_FACTOR * sqrt(N) * rtol` (N the plain solve's accepted steps, all experiments),
-//! room for a stability amplification of ten. Against finite differences
+//! room for a stability amplification of ten. (Where the continuous adjoint replaces the
+//! discrete one, for an explicit method on a stiff problem, it is the gradient of the exact
+//! solution's objective to within the same integration error, and held to the same tolerance.)
+//! Against finite differences
 //! `TOL_FD_FACTOR * rtol^(4/5)` is added. Components are compared relative to the
 //! larger of the pair plus a floor of the same tolerance times the largest component, so that a
 //! component near zero beside large ones is not judged on its own roundoff.
@@ -64,8 +67,13 @@ pub struct GradientCheck {
     pub adjoint_fd: f64,
     pub tol_exact: f64,
     pub tol_fd: f64,
-    /// Backward steps, checkpointed values and transposed products of one adjoint gradient.
+    /// Work of one plain solve of every experiment.
+    pub solve_work: crate::ode::Stats,
+    /// Work of one adjoint gradient: its forward solve and the backward sweep.
     pub adjoint_work: crate::ode::Stats,
+    /// Whether the adjoint was the continuous one (an explicit method on a stiff problem, whose
+    /// discrete adjoint is unstable).
+    pub adjoint_continuous: bool,
 }
 
 impl GradientCheck {
@@ -178,7 +186,9 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
     let fail = |e: crate::estimate::EvaluationError| e.message;
 
     let plain = |p: &[f64]| model.evaluate(p, false).map(|e| e.residuals.as_slice().to_vec()).map_err(fail);
+    let before = model.work();
     let (r0, solve_wall_s) = timed(repeat, || plain(&p0)).map_err(GradcheckError::Evaluation)?;
+    let solve_work = (model.work() - before) / repeat.max(1);
     let objective = Objective::new(&config, &r0);
     let to_optimiser = |g: Vec<f64>| g.iter().zip(&chain).map(|(gi, c)| gi * c).collect::<Vec<f64>>();
 
@@ -192,12 +202,14 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
     .map_err(GradcheckError::Evaluation)?;
 
     let before = model.work();
+    let continuous_before = model.continuous_adjoints();
     let (adjoint, adjoint_s) = timed(repeat, || {
         let (_, g) = model.residuals_and_adjoint(&p0, &mut |r| objective.weights(r))?;
         Ok(to_optimiser(g))
     })
     .map_err(GradcheckError::Evaluation)?;
     let adjoint_work = (model.work() - before) / repeat.max(1);
+    let adjoint_continuous = model.continuous_adjoints() > continuous_before;
 
     let fifth_root = rtol.powf(0.2);
     let fd_steps: Vec<f64> = config
@@ -228,8 +240,7 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
     })
     .map_err(GradcheckError::Evaluation)?;
 
-    // adjoint_work counts the forward's steps and as many backward.
-    let forward_steps = (adjoint_work.steps / 2).max(1) as f64;
+    let forward_steps = solve_work.steps.max(1) as f64;
     let tol_exact = TOL_EXACT_FACTOR * forward_steps.sqrt() * rtol;
     let tol_fd = tol_exact + TOL_FD_FACTOR * rtol.powf(0.8);
     Ok(GradientCheck {
@@ -245,6 +256,8 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
         solve_wall_s,
         tol_exact,
         tol_fd,
+        solve_work,
         adjoint_work,
+        adjoint_continuous,
     })
 }

@@ -37,26 +37,29 @@ fn stiff(problem: &Problem) -> bool {
     })
 }
 
-/// Every shipped problem with each integrator, except the explicit method on a stiff problem:
+/// Every shipped problem with each integrator, the explicit method on the stiff ones included:
 /// ex4's electrical pole at -1e5 1/s takes dopri5 about 9e5 steps at its stability limit, where
-/// the step control keeps the solution bounded but the discrete propagator of a step (whose
-/// transpose the adjoint applies) has norm above one, so its product over the steps, the
-/// discrete solution's true sensitivity, overflows. The adjoint reports that as a failed
-/// evaluation; "auto" integrates stiff problems with esdirk5.
+/// the discrete adjoint (the step propagators' product, transposed, with the steps frozen)
+/// overflows; the continuous adjoint with its own error control replaces it there, and must
+/// agree to the same tolerances.
 #[test]
 fn adjoint_matches_forward_and_finite_differences_on_every_shipped_problem() {
+    let mut continuous = Vec::new();
     for path in shipped_problems() {
         for method in Method::ALL {
             let mut problem = common::load(&path);
-            if method == Method::Dopri5 && stiff(&problem) {
-                continue;
-            }
             problem.solver.integrator = IntegratorChoice::Method(method);
             let c = check_problem(&problem, &format!("{} with {}", problem.name, method.name()));
-            // The adjoint walks back exactly the forward's accepted steps.
-            assert!(c.adjoint_work.steps > 0);
+            assert!(c.adjoint_work.steps > c.solve_work.steps);
+            if c.adjoint_continuous {
+                // Only the explicit method on a stiff problem needs the continuous adjoint.
+                assert!(method == Method::Dopri5 && stiff(&problem), "{} with {}", problem.name, method.name());
+                continuous.push(problem.name.clone());
+            }
         }
     }
+    // ex4 and its written twin, at dopri5's stability limit, did need it.
+    assert_eq!(continuous, ["ex4-equations", "ex4"], "continuous adjoint used on {continuous:?}");
 }
 
 /// A shipped problem's text with its data path made absolute, so that a variant can live in a

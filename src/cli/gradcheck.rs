@@ -50,10 +50,11 @@ fn to_json(c: &GradientCheck) -> serde_json::Value {
         "objective": c.objective,
         "forward": {"gradient": c.forward.values, "wall_s": c.forward.wall_s},
         "adjoint": {"gradient": c.adjoint.values, "wall_s": c.adjoint.wall_s,
-                    "backward_steps": c.adjoint_work.steps, "transposed_products": c.adjoint_work.jvp_evals,
-                    "stage_jacobians": c.adjoint_work.jac_evals},
+                    "backward_steps": c.adjoint_work.steps.saturating_sub(c.solve_work.steps),
+                    "transposed_products": c.adjoint_work.jvp_evals, "stage_jacobians": c.adjoint_work.jac_evals,
+                    "continuous": c.adjoint_continuous},
+        "solve": {"wall_s": c.solve_wall_s, "steps": c.solve_work.steps},
         "fd": {"gradient": c.fd.values, "wall_s": c.fd.wall_s, "steps": c.fd_steps},
-        "solve": {"wall_s": c.solve_wall_s},
         "differences": {"forward_adjoint": c.forward_adjoint, "forward_fd": c.forward_fd, "adjoint_fd": c.adjoint_fd},
         "tolerance": {"exact": c.tol_exact, "fd": c.tol_fd},
         "max_rel_diff": c.max_rel_diff(),
@@ -90,6 +91,12 @@ fn table(problem: &Problem, c: &GradientCheck) -> String {
         "  wall time: solve {:.3e} s, forward {:.3e} s, adjoint {:.3e} s, fd {:.3e} s\n",
         c.solve_wall_s, c.forward.wall_s, c.adjoint.wall_s, c.fd.wall_s
     ));
+    if c.adjoint_continuous {
+        out.push_str(&format!(
+            "  adjoint: continuous, {} backward steps with their own error control (the explicit method's discrete adjoint is unstable on this stiff problem)\n",
+            c.adjoint_work.steps.saturating_sub(c.solve_work.steps)
+        ));
+    }
     out.push_str(&format!(
         "  largest scaled difference {:.2e} (tolerance {:.1e} between forward and adjoint, {:.1e} against fd): {}\n",
         c.max_rel_diff(),

@@ -215,6 +215,8 @@ pub struct ProblemResiduals<'a> {
     /// [`observes_only_slow_states`]).
     interpolate_stiff: Vec<bool>,
     work: std::sync::Mutex<Stats>,
+    /// Adjoint gradients that needed the continuous adjoint (`AdjointGradient::continuous`).
+    continuous_adjoints: std::sync::atomic::AtomicUsize,
     /// Whether the estimator gets the objective's gradient by the adjoint
     /// (`ResidualModel::transposed_product`).
     adjoint: bool,
@@ -242,6 +244,7 @@ impl<'a> ProblemResiduals<'a> {
             differentiation,
             interpolate_stiff: vec![false; problem.experiments.len()],
             work: std::sync::Mutex::new(Stats::default()),
+            continuous_adjoints: std::sync::atomic::AtomicUsize::new(0),
             adjoint: false,
             warm_up: None,
         }
@@ -294,7 +297,6 @@ impl<'a> ProblemResiduals<'a> {
         self.slots.iter().map(|s| fixed_sigma(&self.observable(s).sigma)).collect()
     }
 
-    /// Integrator work of every evaluation so far.
     /// Integrator work of every evaluation so far, the warm-up twin's included.
     pub fn work(&self) -> Stats {
         let mut total = *self.work.lock().unwrap_or_else(|e| e.into_inner());
@@ -302,6 +304,12 @@ impl<'a> ProblemResiduals<'a> {
             total += twin.work();
         }
         total
+    }
+
+    /// How many adjoint gradients so far fell back on the continuous adjoint (an explicit
+    /// method on a stiff experiment).
+    pub fn continuous_adjoints(&self) -> usize {
+        self.continuous_adjoints.load(std::sync::atomic::Ordering::Relaxed)
     }
 
     /// The part of [`ProblemResiduals::work`] done by the warm-up twin.
@@ -397,6 +405,9 @@ impl ProblemResiduals<'_> {
                 }
             };
             *work += back.stats;
+            if back.continuous {
+                self.continuous_adjoints.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            }
             for (g, target) in gradient.iter_mut().zip(&self.layout.targets) {
                 *g += match *target {
                     Target::Parameter(i) => back.p[i],

@@ -50,7 +50,7 @@
 use super::dopri5;
 use super::esdirk5;
 use super::linear_solver::NewtonMatrix;
-use super::{FailureReason, IntegrationError, Method, Stats};
+use super::{continuous_adjoint, FailureReason, IntegrationError, Method, SolverOptions, Stats};
 use crate::model::Model;
 
 const STAGES: usize = 7;
@@ -67,25 +67,25 @@ pub enum SampleAt {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct StepRecord {
-    t: f64,
+pub(super) struct StepRecord {
+    pub(super) t: f64,
     /// The step's end (t + h, or the segment end it was clipped to exactly).
-    t_end: f64,
-    h: f64,
+    pub(super) t_end: f64,
+    pub(super) h: f64,
     /// No stage was evaluated after this time (`Model::breakpoints_are_jumps`: the last step of
     /// a segment evaluates its end stages just below a jump).
-    stage_limit: f64,
+    pub(super) stage_limit: f64,
     /// The first step of a segment: its K_1 was evaluated afresh, not carried from the
     /// previous step's last stage, and its interpolant has no previous step.
-    segment_start: bool,
+    pub(super) segment_start: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct SampleRecord {
-    sample: usize,
+pub(super) struct SampleRecord {
+    pub(super) sample: usize,
     /// The step the sample was written in (None: the initial value).
-    step: Option<usize>,
-    at: SampleAt,
+    pub(super) step: Option<usize>,
+    pub(super) at: SampleAt,
 }
 
 /// The forward solution as the adjoint sweep needs it: every accepted step's start and stages,
@@ -93,16 +93,18 @@ struct SampleRecord {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Tape {
     method: Method,
-    n: usize,
-    steps: Vec<StepRecord>,
+    /// The tolerances of the forward solve (the continuous adjoint's own).
+    pub(super) options: SolverOptions,
+    pub(super) n: usize,
+    pub(super) steps: Vec<StepRecord>,
     /// Per step, 8 blocks of n: y, then K_1 .. K_7.
     values: Vec<f64>,
-    samples: Vec<SampleRecord>,
+    pub(super) samples: Vec<SampleRecord>,
 }
 
 impl Tape {
-    pub fn new(method: Method, n: usize) -> Tape {
-        Tape { method, n, steps: Vec::new(), values: Vec::new(), samples: Vec::new() }
+    pub fn new(method: Method, n: usize, options: SolverOptions) -> Tape {
+        Tape { method, options, n, steps: Vec::new(), values: Vec::new(), samples: Vec::new() }
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -132,12 +134,12 @@ impl Tape {
         self.values.len()
     }
 
-    fn y(&self, s: usize) -> &[f64] {
+    pub(super) fn y(&self, s: usize) -> &[f64] {
         let n = self.n;
         &self.values[s * 8 * n..s * 8 * n + n]
     }
 
-    fn k(&self, s: usize) -> &[f64] {
+    pub(super) fn k(&self, s: usize) -> &[f64] {
         let n = self.n;
         &self.values[s * 8 * n + n..(s + 1) * 8 * n]
     }
@@ -154,6 +156,9 @@ pub struct AdjointGradient {
     /// Work of the backward sweep: `steps` is the steps walked back, `jvp_evals` the transposed
     /// products, `jac_evals` and `factorizations` the stage Jacobians and their LU.
     pub stats: Stats,
+    /// Whether the continuous adjoint replaced the discrete one (an explicit method on a stiff
+    /// problem, see [`super::continuous_adjoint`]); `stats` then include the abandoned sweep.
+    pub continuous: bool,
 }
 
 /// The method's coefficients as the sweep needs them.
@@ -179,29 +184,36 @@ impl Coefficients {
 /// sensitivities): `mu` holds, per sample time, the derivative of the objective with respect to
 /// every output (n_outputs values, states first), `states` the sampled states of the same solve.
 pub fn gradient(tape: &Tape, model: &dyn Model, p: &[f64], t_out: &[f64], states: &[f64], mu: &[f64]) -> Result<AdjointGradient, IntegrationError> {
-    sweep(tape, model, p, t_out, states, mu, true)
+    let (sample_bar, pbar) = sample_adjoints(tape.n, model, p, t_out, states, mu);
+    let implicit = tape.method.is_implicit();
+    let discrete = sweep(tape, model, p, t_out, &sample_bar, pbar.clone(), true, !implicit);
+    if implicit {
+        return discrete;
+    }
+    let abandoned = match discrete {
+        Ok(gradient) => return Ok(gradient),
+        Err(e) if e.reason == FailureReason::NonFinite => e.stats,
+        Err(e) => return Err(e),
+    };
+    let mut gradient = continuous_adjoint::gradient(tape, model, p, t_out, &sample_bar, pbar).map_err(|mut e| {
+        e.stats += abandoned;
+        e
+    })?;
+    gradient.stats += abandoned;
+    Ok(gradient)
 }
 
-/// The sweep; `reuse_factorisation` false loads the exact Jacobian at every implicit stage (what
-/// the reuse is tested against).
-fn sweep(
-    tape: &Tape,
-    model: &dyn Model,
-    p: &[f64],
-    t_out: &[f64],
-    states: &[f64],
-    mu: &[f64],
-    reuse_factorisation: bool,
-) -> Result<AdjointGradient, IntegrationError> {
-    let n = tape.n;
-    let np = p.len();
-    let n_out = model.info().n_outputs();
-    let coef = Coefficients::of(tape.method);
-    let mut stats = Stats::default();
-    let mut pbar = vec![0.0; np];
-    let mut x0bar = vec![0.0; n];
+/// Growth of the discrete adjoint over the samples' jumps beyond which an explicit method's
+/// sweep is taken as unstable (for a system that does not amplify, |lambda| stays below the sum
+/// of the jumps so far): a physical adjoint that grew so much would mean forward sensitivities
+/// as large, and the continuous adjoint is right in that case too.
+const AMPLIFICATION: f64 = 1e8;
 
-    // The samples' adjoints in the states: h_x^T mu_k (and h_p^T mu_k into pbar).
+/// The samples' adjoints in the states, h_x^T mu_k (n per sample), and the outputs' own
+/// h_p^T mu_k summed.
+fn sample_adjoints(n: usize, model: &dyn Model, p: &[f64], t_out: &[f64], states: &[f64], mu: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let n_out = model.info().n_outputs();
+    let mut pbar = vec![0.0; p.len()];
     let mut sample_bar = vec![0.0; t_out.len() * n];
     for (k, &t) in t_out.iter().enumerate() {
         let m = &mu[k * n_out..(k + 1) * n_out];
@@ -209,6 +221,29 @@ fn sweep(
             model.outputs_vjp(t, &states[k * n..(k + 1) * n], p, m, &mut sample_bar[k * n..(k + 1) * n], &mut pbar);
         }
     }
+    (sample_bar, pbar)
+}
+
+/// The discrete sweep; `reuse_factorisation` false loads the exact Jacobian at every implicit
+/// stage (what the reuse is tested against). With `watch_growth` (an explicit method, whose
+/// discrete adjoint is unstable at its stability limit) it gives up as non-finite as soon as
+/// the adjoint outgrows the jumps put in by `AMPLIFICATION`, rather than overflow later.
+#[allow(clippy::too_many_arguments)]
+fn sweep(
+    tape: &Tape,
+    model: &dyn Model,
+    p: &[f64],
+    t_out: &[f64],
+    sample_bar: &[f64],
+    mut pbar: Vec<f64>,
+    reuse_factorisation: bool,
+    watch_growth: bool,
+) -> Result<AdjointGradient, IntegrationError> {
+    let n = tape.n;
+    let coef = Coefficients::of(tape.method);
+    let mut stats = Stats::default();
+    let mut x0bar = vec![0.0; n];
+    let mut injected = 0.0;
 
     let dopri_weights = dopri5::dense_weights();
     let mut ybar = vec![0.0; n]; // adjoint of the current step's end point
@@ -245,6 +280,7 @@ fn sweep(
             next_sample -= 1;
             let rec = tape.samples[next_sample];
             let g = &sample_bar[rec.sample * n..(rec.sample + 1) * n];
+            injected += max_abs(g);
             match rec.at {
                 SampleAt::Initial => {}
                 SampleAt::End => add(&mut ybar, 1.0, g),
@@ -336,6 +372,9 @@ fn sweep(
             carried_k7.copy_from_slice(&kbar[..n]);
         }
         std::mem::swap(&mut ybar, &mut ystart);
+        if watch_growth && max_abs(&ybar) > AMPLIFICATION * injected {
+            return Err(fail(step.t, FailureReason::NonFinite, stats));
+        }
         stats.steps += 1;
     }
     // Whatever reached the first point, and the samples at t0.
@@ -346,7 +385,11 @@ fn sweep(
     if !x0bar.iter().chain(&pbar).all(|v| v.is_finite()) {
         return Err(fail(t_out.first().copied().unwrap_or(0.0), FailureReason::NonFinite, stats));
     }
-    Ok(AdjointGradient { x0: x0bar, p: pbar, stats })
+    Ok(AdjointGradient { x0: x0bar, p: pbar, stats, continuous: false })
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0, |m, x| m.max(x.abs()))
 }
 
 /// The transposed systems `(I - h gamma J(t_i, Z_i)^T) lambda = r` of the implicit stages.
@@ -449,7 +492,7 @@ impl TransposedStages {
             scale = scale.max(ri.abs());
         }
         // (A NaN is accepted here and caught by the caller's finiteness check.)
-        if !(worst > STAGE_RESIDUAL * scale) {
+        if worst.is_nan() || worst <= STAGE_RESIDUAL * scale {
             return Ok(());
         }
         // The Jacobian moved: correct with the exact one at this stage (linear in lambda, so
@@ -526,7 +569,8 @@ mod tests {
         let problem = OdeProblem { model, p, t0: 0.0, x0, t_out, sensitivities: None };
         let options = SolverOptions { rtol, atol: rtol * 1e-6, ..SolverOptions::default() };
         let (trajectory, tape) = simulate_for_adjoint(&problem, Method::Esdirk5, &options).unwrap();
-        [true, false].map(|reuse| sweep(&tape, model, p, t_out, &trajectory.states, mu, reuse).unwrap())
+        let (sample_bar, pbar) = sample_adjoints(tape.n, model, p, t_out, &trajectory.states, mu);
+        [true, false].map(|reuse| sweep(&tape, model, p, t_out, &sample_bar, pbar.clone(), reuse, false).unwrap())
     }
 
     fn relative_difference(a: &[f64], b: &[f64]) -> f64 {

@@ -38,7 +38,7 @@ pub(super) const A: [[f64; STAGES]; STAGES] = [
 const B: [f64; STAGES] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0];
 
 /// e = b - b_hat, b_hat the 4th-order embedded weights.
-const E: [f64; STAGES] = [
+pub(super) const E: [f64; STAGES] = [
     71.0 / 57600.0,
     0.0,
     -71.0 / 16695.0,
@@ -60,15 +60,15 @@ const D: [f64; STAGES] = [
 ];
 
 /// PI controller of DOPRI5.
-const BETA: f64 = 0.04;
-const SAFETY: f64 = 0.9;
+pub(super) const BETA: f64 = 0.04;
+pub(super) const SAFETY: f64 = 0.9;
 /// h_new / h stays in [MIN_RATIO, MAX_RATIO]: DOPRI5's fac1 = 0.2, fac2 = 10.
-const MIN_RATIO: f64 = 0.2;
-const MAX_RATIO: f64 = 10.0;
+pub(super) const MIN_RATIO: f64 = 0.2;
+pub(super) const MAX_RATIO: f64 = 10.0;
 /// Shrink factor after a non-finite stage, and how many in a row mean the solution itself is
 /// non-finite (0.25^20 ~ 1e-12: the step has shrunk far below any scale of the problem).
-const NONFINITE_SHRINK: f64 = 0.25;
-const MAX_NONFINITE: usize = 20;
+pub(super) const NONFINITE_SHRINK: f64 = 0.25;
+pub(super) const MAX_NONFINITE: usize = 20;
 
 /// The power-basis coefficients (in theta, per unit h) of the continuous extension, expressed in
 /// the stages: `y(t + theta h) = y + h sum_k theta^k sum_i P[k][i] k_i`, k = 1..4. DOPRI5 writes

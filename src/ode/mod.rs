@@ -12,6 +12,7 @@
 
 pub mod adjoint;
 mod augmented_system;
+mod continuous_adjoint;
 pub mod dopri5;
 pub mod error_norm;
 pub mod esdirk5;
@@ -278,7 +279,7 @@ pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -
 pub fn simulate_for_adjoint(problem: &OdeProblem, method: Method, options: &SolverOptions) -> Result<(Trajectory, Tape), IntegrationError> {
     let plain = OdeProblem { sensitivities: None, ..*problem };
     let (trajectory, tape) = run(&plain, method, options, true)?;
-    Ok((trajectory, tape.unwrap_or_else(|| Tape::new(method, 0))))
+    Ok((trajectory, tape.unwrap_or_else(|| Tape::new(method, 0, *options))))
 }
 
 fn run(problem: &OdeProblem, method: Method, options: &SolverOptions, record: bool) -> Result<(Trajectory, Option<Tape>), IntegrationError> {
@@ -297,7 +298,7 @@ fn run(problem: &OdeProblem, method: Method, options: &SolverOptions, record: bo
     sys.initial_value(problem.x0, &mut y);
     let mut out = SampleOutput::new(problem.t_out, n, m, options.keep_dense);
     if record {
-        out.tape = Some(Tape::new(method, n));
+        out.tape = Some(Tape::new(method, n, *options));
     }
     out.record_point(problem.t0, &y);
 
