@@ -65,14 +65,12 @@ pub struct FitRun {
 /// when method or gradient is "auto"; below it Levenberg-Marquardt on forward sensitivities.
 /// Measured on the nozzle wall with per-cell conductivities (`benches/optimiser_crossover.py`,
 /// benches/README.md section 7): LM converges in 5 to 9 iterations, each forming the Jacobian
-/// (one sensitivity direction per parameter), L-BFGS in 210 to 470, each one adjoint gradient.
-/// LM was faster at every size measured, 20 to 300 parameters (0.14 to 0.62 of L-BFGS's
-/// time), but the Jacobian's cost relative to the adjoint's grows about as p^1.2 (1.2 at 10
-/// parameters, 41 at 200, section 6), so the two cross where that ratio reaches the iteration
-/// ratio, about 75: near 400 parameters. The number of residuals does not move it: both
-/// methods' time is integration, and LM's normal matrix (residuals times p^2) stays a small
-/// part of it in this range.
-pub const LBFGS_CROSSOVER: usize = 400;
+/// (one sensitivity direction per parameter), L-BFGS in 208 to 473, each one adjoint gradient
+/// (about 2.5 plain solves whatever the number of parameters). LM took 0.75 of L-BFGS's time at
+/// 100 parameters and 1.20 at 200 (1.51 at 300); the ratio, interpolated in log p, crosses one
+/// near 150. The number of residuals does not move it: both methods' time is integration, and
+/// LM's normal matrix (residuals times p^2) stays a small part of it in this range.
+pub const LBFGS_CROSSOVER: usize = 150;
 
 /// The optimiser and gradient a fit runs with, and the reason in words for the report.
 #[derive(Debug, Clone, PartialEq)]
