@@ -578,29 +578,20 @@ mod tests {
         a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs())) / scale
     }
 
-    /// The heat equation started on its slowest mode phi stays on it, x(t) = e^(lambda t) phi
-    /// with lambda proportional to D. With mu_k = phi at every sample, Phi = sum_k e^(lambda t_k)
-    /// |phi|^2, so dPhi/dD = sum_k t_k (lambda / D) e^(lambda t_k) |phi|^2 and (J symmetric,
-    /// phi its eigenvector) dPhi/dx0 = sum_k e^(lambda t_k) phi. At rtol 1e-9 the solution's
-    /// global error is a few rtol relative; 1e-6 leaves a wide margin and still fails a sweep
-    /// that mishandled a stage. The sweep reuses one factorisation (J is constant): it loads J
-    /// once and agrees with the sweep that loads it at every stage to rounding.
+    /// The heat equation on its slowest mode, whose gradient has a closed form
+    /// (`Heat::mode_gradient`). At rtol 1e-9 the solution's global error is a few rtol
+    /// relative; 1e-6 leaves a wide margin and still fails a sweep that mishandled a stage. The
+    /// sweep reuses one factorisation (J is constant): it loads J once and agrees with the sweep
+    /// that loads it at every stage to rounding.
     #[test]
     fn heat_mode_gradient_matches_its_closed_form_with_one_jacobian() {
         let (n, d) = (20, 1.0);
         let model = heat(n);
-        let phi: Vec<f64> = (0..n).map(|i| Heat::mode(n, i)).collect();
-        let lambda = Heat::eigenvalue(n, d);
         let t_out: Vec<f64> = (1..=20).map(|k| 0.05 * k as f64).collect();
-        let mu: Vec<f64> = t_out.iter().flat_map(|_| phi.iter().copied()).collect();
-        let [reused, exact] = sweep_both_ways(model.as_ref(), &[d], &phi, &t_out, &mu, 1e-9);
-
-        let norm2: f64 = phi.iter().map(|v| v * v).sum();
-        let d_d: f64 = t_out.iter().map(|&t| t * lambda / d * (lambda * t).exp() * norm2).sum();
-        let decay: f64 = t_out.iter().map(|&t| (lambda * t).exp()).sum();
-        let d_x0: Vec<f64> = phi.iter().map(|v| decay * v).collect();
-        let err_p = (reused.p[0] - d_d).abs() / d_d.abs();
-        let err_x0 = relative_difference(&reused.x0, &d_x0);
+        let case = Heat::mode_gradient(n, d, &t_out);
+        let [reused, exact] = sweep_both_ways(model.as_ref(), &[d], &case.x0, &t_out, &case.mu, 1e-9);
+        let err_p = (reused.p[0] - case.d_d).abs() / case.d_d.abs();
+        let err_x0 = relative_difference(&reused.x0, &case.d_x0);
         let diff = relative_difference(&reused.p, &exact.p).max(relative_difference(&reused.x0, &exact.x0));
         println!("dD {err_p:.1e}, dx0 {err_x0:.1e}, reuse vs exact {diff:.1e}; {:?} vs {:?}", reused.stats, exact.stats);
         assert!(err_p < 1e-6 && err_x0 < 1e-6, "dPhi/dD off by {err_p:e}, dPhi/dx0 by {err_x0:e}");

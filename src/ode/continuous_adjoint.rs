@@ -325,25 +325,21 @@ mod tests {
         gradient(&tape, model, p, t_out, mu, vec![0.0; p.len()]).unwrap()
     }
 
-    /// The heat equation on its slowest mode (see the discrete adjoint's test of the same
-    /// closed form): Phi = sum_k e^(lambda t_k) |phi|^2 with mu_k = phi. The backward
-    /// integration is held to rtol 1e-9 like the forward; its error and the interpolated forward
-    /// solution's are each a few rtol relative, so 1e-6 is a wide margin that a wrong sign, a
-    /// missed jump or a misplaced stage time would still exceed by orders.
+    /// The heat equation on its slowest mode, whose gradient has a closed form
+    /// (`Heat::mode_gradient`). The backward integration is held to rtol 1e-9 like the forward;
+    /// its error and the interpolated forward solution's are each a few rtol relative, so 1e-6
+    /// is a wide margin that a wrong sign, a missed jump or a misplaced stage time would still
+    /// exceed by orders.
     #[test]
     fn heat_mode_gradient_matches_its_closed_form() {
         let (n, d) = (20, 1.0);
         let model = heat(n);
-        let phi: Vec<f64> = (0..n).map(|i| Heat::mode(n, i)).collect();
-        let lambda = Heat::eigenvalue(n, d);
         let t_out: Vec<f64> = (1..=20).map(|k| 0.05 * k as f64).collect();
-        let mu: Vec<f64> = t_out.iter().flat_map(|_| phi.iter().copied()).collect();
-        let g = continuous(model.as_ref(), &[d], &phi, &t_out, &mu, 1e-9);
-        let norm2: f64 = phi.iter().map(|v| v * v).sum();
-        let d_d: f64 = t_out.iter().map(|&t| t * lambda / d * (lambda * t).exp() * norm2).sum();
-        let decay: f64 = t_out.iter().map(|&t| (lambda * t).exp()).sum();
-        let err_p = (g.p[0] - d_d).abs() / d_d.abs();
-        let err_x0 = g.x0.iter().zip(&phi).map(|(a, v)| (a - decay * v).abs()).fold(0.0, f64::max) / decay;
+        let case = Heat::mode_gradient(n, d, &t_out);
+        let g = continuous(model.as_ref(), &[d], &case.x0, &t_out, &case.mu, 1e-9);
+        let err_p = (g.p[0] - case.d_d).abs() / case.d_d.abs();
+        let scale = case.d_x0.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let err_x0 = g.x0.iter().zip(&case.d_x0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale;
         println!("dD {err_p:.1e}, dx0 {err_x0:.1e}; {:?}", g.stats);
         assert!(err_p < 1e-6 && err_x0 < 1e-6, "dPhi/dD off by {err_p:e}, dPhi/dx0 by {err_x0:e}");
         assert!(g.continuous);

@@ -63,6 +63,35 @@ impl Heat {
     pub fn mode(n: usize, i: usize) -> f64 {
         (std::f64::consts::PI * (i as f64 + 1.0) / (n as f64 + 1.0)).sin()
     }
+
+    /// A gradient with a closed form, for the adjoints. Started on the slowest mode phi, the
+    /// solution stays on it, x(t) = e^(lambda t) phi with lambda proportional to D. With
+    /// mu_k = phi at every sample, Phi = sum_k e^(lambda t_k) |phi|^2, so
+    /// dPhi/dD = sum_k t_k (lambda / D) e^(lambda t_k) |phi|^2 and (J symmetric, phi its
+    /// eigenvector) dPhi/dx0 = sum_k e^(lambda t_k) phi.
+    pub fn mode_gradient(n: usize, d: f64, t_out: &[f64]) -> ModeGradient {
+        let phi: Vec<f64> = (0..n).map(|i| Heat::mode(n, i)).collect();
+        let lambda = Heat::eigenvalue(n, d);
+        let norm2: f64 = phi.iter().map(|v| v * v).sum();
+        let d_d = t_out.iter().map(|&t| t * lambda / d * (lambda * t).exp() * norm2).sum();
+        let decay: f64 = t_out.iter().map(|&t| (lambda * t).exp()).sum();
+        ModeGradient {
+            mu: t_out.iter().flat_map(|_| phi.iter().copied()).collect(),
+            d_x0: phi.iter().map(|v| decay * v).collect(),
+            x0: phi,
+            d_d,
+        }
+    }
+}
+
+/// See [`Heat::mode_gradient`].
+pub struct ModeGradient {
+    /// The initial state, phi.
+    pub x0: Vec<f64>,
+    /// dPhi/dy at every sample, n per sample.
+    pub mu: Vec<f64>,
+    pub d_d: f64,
+    pub d_x0: Vec<f64>,
 }
 
 impl Equations for Heat {
