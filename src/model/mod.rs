@@ -29,7 +29,6 @@ use std::collections::BTreeMap;
 
 use nalgebra::{Const, SVector, U1};
 use num_dual::{Derivative, Dual64, DualNum, DualSVec64};
-use reverse::Rev;
 
 /// Errors in building a model from a kind, options and constants.
 #[derive(Debug, thiserror::Error, Clone, PartialEq)]
@@ -304,31 +303,7 @@ impl<E: Equations> BuiltIn<E> {
 
 /// `gx += f_x^T lambda`, `gp += f_p^T lambda` by one reverse sweep over the taped equations.
 pub fn taped_rhs_vjp<E: Equations>(e: &E, t: f64, x: &[f64], p: &[f64], lambda: &[f64], gx: &mut [f64], gp: &mut [f64]) {
-    taped_product(x, p, lambda, |xr, pr, out| e.rhs(t, xr, pr, out), gx, gp);
-}
-
-/// `gx += d(w . out)/dx`, `gp += d(w . out)/dp` for the `w.len()` numbers `eval` computes from x
-/// and p, by one reverse sweep over its tape.
-fn taped_product(x: &[f64], p: &[f64], w: &[f64], eval: impl FnOnce(&[Rev], &[Rev], &mut [Rev]), gx: &mut [f64], gp: &mut [f64]) {
-    let n = x.len();
-    let values: Vec<f64> = x.iter().chain(p).copied().collect();
-    let mut g = vec![0.0; values.len()];
-    reverse::gradient(
-        &values,
-        |v| {
-            let (xr, pr) = v.split_at(n);
-            let mut out = vec![Rev::constant(0.0); w.len()];
-            eval(xr, pr, &mut out);
-            out.into_iter().zip(w.iter().copied()).collect()
-        },
-        &mut g,
-    );
-    for (a, b) in gx.iter_mut().zip(&g[..n]) {
-        *a += b;
-    }
-    for (a, b) in gp.iter_mut().zip(&g[n..]) {
-        *a += b;
-    }
+    reverse::gradient(x, p, lambda, |xr, pr, out| e.rhs(t, xr, pr, out), gx, gp);
 }
 
 thread_local! {
@@ -528,7 +503,7 @@ impl<E: Equations> Model for BuiltIn<E> {
         if mu[n..].iter().all(|&m| m == 0.0) {
             return;
         }
-        taped_product(x, p, &mu[n..], |xr, pr, out| self.0.outputs(t, xr, pr, out), gx, gp);
+        reverse::gradient(x, p, &mu[n..], |xr, pr, out| self.0.outputs(t, xr, pr, out), gx, gp);
     }
 
     fn sparsity(&self) -> Sparsity {

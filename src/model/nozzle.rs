@@ -319,25 +319,27 @@ impl Nozzle {
             }
             Outer::Radiation => {
                 let eps = self.at.eps;
-                let mut g = [0.0; 4];
+                let (mut g, mut g_eps) = ([0.0; 2], [0.0; 2]);
                 reverse::gradient(
-                    &[t4n, r_o, p[eps], p[eps + 1]],
-                    |v| {
+                    &[t4n, r_o],
+                    &[p[eps], p[eps + 1]],
+                    &[q_bar],
+                    |v, e, out| {
                         let mut pr: Vec<Rev> = p.iter().map(|&value| Rev::constant(value)).collect();
-                        pr[eps] = v[2];
-                        pr[eps + 1] = v[3];
-                        let (_, q_out) = self.outer_surface(v[0], v[1], &pr);
-                        vec![(q_out, q_bar)]
+                        pr[eps] = e[0];
+                        pr[eps + 1] = e[1];
+                        out[0] = self.outer_surface(v[0], v[1], &pr).1;
                     },
                     &mut g,
+                    if gp.is_empty() { &mut [] } else { &mut g_eps },
                 );
                 if !gx.is_empty() {
                     gx[last] += g[0];
                 }
                 *r_bar = g[1];
                 if !gp.is_empty() {
-                    gp[eps] += g[2];
-                    gp[eps + 1] += g[3];
+                    gp[eps] += g_eps[0];
+                    gp[eps + 1] += g_eps[1];
                 }
             }
         }

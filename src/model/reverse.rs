@@ -10,7 +10,7 @@
 //! partial derivatives with respect to them. Constants (numbers that depend on no input) are
 //! not recorded.
 
-use std::cell::{RefCell, UnsafeCell};
+use std::cell::{Cell, RefCell, UnsafeCell};
 use std::fmt;
 use std::iter::{Product, Sum};
 use std::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Rem, RemAssign, Sub, SubAssign};
@@ -43,6 +43,8 @@ thread_local! {
     static TAPE: UnsafeCell<Vec<Node>> = const { UnsafeCell::new(Vec::new()) };
     /// The adjoints of the last sweep, kept to reuse their allocation.
     static ADJOINT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    /// The inputs and outputs of the last sweep, likewise.
+    static NUMBERS: Cell<Vec<Rev>> = const { Cell::new(Vec::new()) };
 }
 
 #[inline]
@@ -95,24 +97,32 @@ impl Rev {
     }
 }
 
-/// One reverse sweep: starts a fresh tape, gives `inputs` independent numbers with the given
-/// values to `f`, and with the numbers `f` returns and their weights (`seed(outputs)` gives the
-/// weight of each), accumulates `d(sum w_j out_j)/d input_i` into `gradient[i]`.
-pub fn gradient(values: &[f64], f: impl FnOnce(&[Rev]) -> Vec<(Rev, f64)>, gradient: &mut [f64]) {
+/// One reverse sweep: starts a fresh tape, gives `eval` independent numbers with the values of
+/// `x` and of `p`, and with the `weights.len()` numbers it writes, accumulates
+/// `d(sum w_j out_j)/dx_i` into `gx[i]` and `d(..)/dp_k` into `gp[k]` (an empty `gx` or `gp`:
+/// not wanted). The numbers live in a thread-local buffer reused across calls: for a small model
+/// an allocation costs more than its whole right-hand side.
+pub fn gradient(x: &[f64], p: &[f64], weights: &[f64], eval: impl FnOnce(&[Rev], &[Rev], &mut [Rev]), gx: &mut [f64], gp: &mut [f64]) {
     clear();
-    let inputs: Vec<Rev> =
-        values.iter().map(|&v| Rev { value: v, id: push(Node { a: CONSTANT, b: CONSTANT, da: 0.0, db: 0.0 }) }).collect();
-    let outputs = f(&inputs);
+    let (n, np) = (x.len(), p.len());
+    // Taken out of its cell, not borrowed, so that a nested sweep would only allocate anew.
+    let mut numbers = NUMBERS.take();
+    numbers.clear();
+    numbers.extend(x.iter().chain(p).map(|&v| Rev { value: v, id: push(Node { a: CONSTANT, b: CONSTANT, da: 0.0, db: 0.0 }) }));
+    numbers.resize(n + np + weights.len(), Rev::constant(0.0));
+    let (inputs, outputs) = numbers.split_at_mut(n + np);
+    let (xr, pr) = inputs.split_at(n);
+    eval(xr, pr, outputs);
     ADJOINT.with_borrow_mut(|adjoint| {
         with_tape(|tape| {
             adjoint.clear();
             adjoint.resize(tape.len(), 0.0);
-            for (out, w) in outputs {
+            for (out, &w) in outputs.iter().zip(weights) {
                 if out.id != CONSTANT {
                     adjoint[out.id as usize] += w;
                 }
             }
-            for i in (values.len()..tape.len()).rev() {
+            for i in (n + np..tape.len()).rev() {
                 let g = adjoint[i];
                 if g == 0.0 {
                     continue;
@@ -125,11 +135,15 @@ pub fn gradient(values: &[f64], f: impl FnOnce(&[Rev]) -> Vec<(Rev, f64)>, gradi
                     adjoint[node.b as usize] += g * node.db;
                 }
             }
-            for (g, a) in gradient.iter_mut().zip(adjoint.iter()) {
+            for (g, a) in gx.iter_mut().zip(&adjoint[..n]) {
+                *g += a;
+            }
+            for (g, a) in gp.iter_mut().zip(&adjoint[n..n + np]) {
                 *g += a;
             }
         })
     });
+    NUMBERS.set(numbers);
 }
 
 impl Rev {
@@ -452,7 +466,7 @@ mod tests {
     /// d/dx, d/dy of a function of two variables over Rev against the derivative by hand.
     fn grad2(x: f64, y: f64, f: impl Fn(Rev, Rev) -> Rev) -> [f64; 2] {
         let mut g = [0.0; 2];
-        gradient(&[x, y], |v| vec![(f(v[0], v[1]), 1.0)], &mut g);
+        gradient(&[x, y], &[], &[1.0], |v, _, out| out[0] = f(v[0], v[1]), &mut g, &mut []);
         g
     }
 
@@ -476,9 +490,17 @@ mod tests {
     /// weighted sum of outputs gives the weighted gradients.
     #[test]
     fn repeated_uses_and_weighted_outputs_accumulate() {
-        let mut g = [0.0; 2];
-        gradient(&[2.0, 3.0], |v| vec![(v[0] * v[0] * v[1], 2.0), (v[1] + 5.0, -1.0)], &mut g);
-        // 2 * (2 x y, x^2) - (0, 1) at (2, 3).
-        assert_eq!(g, [24.0, 7.0]);
+        let (mut gx, mut gp) = ([0.0; 1], [0.0; 1]);
+        let eval = |x: &[Rev], p: &[Rev], out: &mut [Rev]| {
+            out[0] = x[0] * x[0] * p[0];
+            out[1] = p[0] + 5.0;
+        };
+        gradient(&[2.0], &[3.0], &[2.0, -1.0], eval, &mut gx, &mut gp);
+        // 2 * (2 x y, x^2) - (0, 1) at (x, y) = (2, 3).
+        assert_eq!((gx, gp), ([24.0], [7.0]));
+        // Either part may be left out.
+        let mut only_p = [0.0; 1];
+        gradient(&[2.0], &[3.0], &[2.0, -1.0], eval, &mut [], &mut only_p);
+        assert_eq!(only_p, [7.0]);
     }
 }
