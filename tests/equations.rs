@@ -117,32 +117,30 @@ fn run(problem: &Problem, method: Method, keep_dense: bool) -> ident::ode::Traje
     simulate(&ode, method, &options).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// At rtol 1e-12 the global error of either method stays below about 1e-11 over this short,
+/// The linear system driven by an input interpolated as `interpolation` against its closed form
+/// (`held`: the piecewise exponential of a hold, else the ramp response), with both methods. At
+/// rtol 1e-12 the global error of either method stays below about 1e-11 over this short,
 /// non-stiff run; 1e-9 leaves room for the accumulation over the 40 samples.
-#[test]
-fn a_held_input_gives_the_piecewise_exponential_solution() {
-    let scratch = Scratch::new("eq-hold");
-    let problem = linear_problem(&scratch, "previous");
+fn matches_closed_form(folder: &str, interpolation: &str, held: bool) {
+    let scratch = Scratch::new(folder);
+    let problem = linear_problem(&scratch, interpolation);
     for method in [Method::Dopri5, Method::Esdirk5] {
         let traj = run(&problem, method, false);
         for (k, &t) in traj.t.iter().enumerate() {
-            let (got, want) = (traj.state(k)[0], exact(t, true));
+            let (got, want) = (traj.state(k)[0], exact(t, held));
             assert!((got - want).abs() <= 1e-9, "{method:?} t = {t}: {got} vs {want}");
         }
     }
 }
 
 #[test]
+fn a_held_input_gives_the_piecewise_exponential_solution() {
+    matches_closed_form("eq-hold", "previous", true);
+}
+
+#[test]
 fn a_linear_input_gives_the_ramp_response() {
-    let scratch = Scratch::new("eq-linear");
-    let problem = linear_problem(&scratch, "linear");
-    for method in [Method::Dopri5, Method::Esdirk5] {
-        let traj = run(&problem, method, false);
-        for (k, &t) in traj.t.iter().enumerate() {
-            let (got, want) = (traj.state(k)[0], exact(t, false));
-            assert!((got - want).abs() <= 1e-9, "{method:?} t = {t}: {got} vs {want}");
-        }
-    }
+    matches_closed_form("eq-linear", "linear", false);
 }
 
 /// Every step of the dense output lies between two consecutive sample times of the held input:

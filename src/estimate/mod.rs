@@ -993,11 +993,7 @@ fn local_fit_lbfgs(
         counters.residual_evaluations += 1;
         let out_of_budget = counters.iterations >= config.max_iter as u64;
         if !estimated.is_empty() && !rounds_converged {
-            let before = noise_scales.clone();
-            update_noise(config.loss, &estimated, &raw, &mut noise_scales, &mut divisor)?;
-            rounds_converged = estimated
-                .iter()
-                .all(|(k, _)| (noise_scales[*k] - before[*k]).abs() <= NOISE_TOLERANCE * before[*k]);
+            rounds_converged = noise_round(config.loss, &estimated, &raw, &mut noise_scales, &mut divisor)?;
         }
         if rounds_converged || out_of_budget {
             let r = DVector::from_fn(n, |i, _| raw[i] / divisor[i]);
@@ -1084,22 +1080,12 @@ fn local_fit_lm(
         if !estimated.is_empty() && !rounds_converged {
             let old = problem.divisor.clone();
             let raw: Vec<f64> = r.iter().zip(&old).map(|(v, s)| v * s).collect();
-            let before = noise_scales.clone();
-            update_noise(
-                config.loss,
-                &estimated,
-                &raw,
-                &mut noise_scales,
-                &mut problem.divisor,
-            )?;
+            rounds_converged = noise_round(config.loss, &estimated, &raw, &mut noise_scales, &mut problem.divisor)?;
             for i in 0..n {
                 let ratio = old[i] / problem.divisor[i];
                 r[i] *= ratio;
                 j.row_mut(i).scale_mut(ratio);
             }
-            rounds_converged = estimated.iter().all(|(k, _)| {
-                (noise_scales[*k] - before[*k]).abs() <= NOISE_TOLERANCE * before[*k]
-            });
         }
         if rounds_converged || out_of_budget {
             return Ok(finish(
@@ -1145,6 +1131,20 @@ pub(crate) fn objective_of(config: &EstimationConfig, raw: &[f64]) -> Result<(f6
     let m2ll = robust::minus_two_log_likelihood(config.loss, &r, &residual_sigma(config, &divisor));
     let objective = if noise_estimated(config) { m2ll } else { config.loss.objective(&r) };
     Ok((objective, m2ll))
+}
+
+/// One alternation round's update of the noise scales (see [`update_noise`]): true when none of
+/// the estimated ones moved by more than `NOISE_TOLERANCE` relative, i.e. the rounds converged.
+fn noise_round(
+    loss: Loss,
+    estimated: &[(usize, Vec<usize>)],
+    raw: &[f64],
+    noise_scales: &mut [f64],
+    divisor: &mut [f64],
+) -> Result<bool, String> {
+    let before = noise_scales.to_vec();
+    update_noise(loss, estimated, raw, noise_scales, divisor)?;
+    Ok(estimated.iter().all(|(k, _)| (noise_scales[*k] - before[*k]).abs() <= NOISE_TOLERANCE * before[*k]))
 }
 
 /// Noise scale of every estimated group from the raw residuals, and the per-residual divisors.

@@ -7,6 +7,7 @@
 //! Names are checked against the problem's parameters by the caller; here only the form.
 
 use super::Sense;
+use crate::model::equations::lexer::number_end;
 
 /// A parsed `sum_i c_i p_i (>= | <=) rhs`. A name written several times gets the sum of its
 /// coefficients, so each name appears once, in order of first appearance.
@@ -66,23 +67,7 @@ fn tokens(expr: &str) -> Result<Vec<Token>, String> {
             '=' => return Err("\"=\" is not supported: write \">=\" or \"<=\"".to_string()),
             _ if c.is_ascii_digit() || c == '.' => {
                 let start = i;
-                while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
-                    i += 1;
-                }
-                // An exponent: `e` or `E`, an optional sign, digits. A sign is consumed only
-                // with digits after it, so `2e-x` is not silently read as `2e` then `-x`.
-                if i < chars.len() && (chars[i] == 'e' || chars[i] == 'E') {
-                    let mut j = i + 1;
-                    if j < chars.len() && (chars[j] == '+' || chars[j] == '-') {
-                        j += 1;
-                    }
-                    if j < chars.len() && chars[j].is_ascii_digit() {
-                        i = j;
-                        while i < chars.len() && chars[i].is_ascii_digit() {
-                            i += 1;
-                        }
-                    }
-                }
+                i = number_end(&chars, i);
                 let text: String = chars[start..i].iter().collect();
                 let value: f64 = text.parse().map_err(|_| format!("{text:?} is not a number"))?;
                 if !value.is_finite() {

@@ -48,22 +48,7 @@ pub fn tokens(text: &str) -> Result<Vec<(Token, usize)>, Fault> {
             i += 1;
         } else if c.is_ascii_digit() || (c == '.' && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())) {
             let start = i;
-            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
-                i += 1;
-            }
-            // An exponent only when a digit follows (`2e-3`); `2e` is left for the name check.
-            if i < chars.len() && (chars[i] == 'e' || chars[i] == 'E') {
-                let mut j = i + 1;
-                if j < chars.len() && (chars[j] == '+' || chars[j] == '-') {
-                    j += 1;
-                }
-                if j < chars.len() && chars[j].is_ascii_digit() {
-                    i = j;
-                    while i < chars.len() && chars[i].is_ascii_digit() {
-                        i += 1;
-                    }
-                }
-            }
+            i = number_end(&chars, i);
             let literal: String = chars[start..i].iter().collect();
             if i < chars.len() && (chars[i].is_alphanumeric() || chars[i] == '_') {
                 return Err(Fault::new(i + 1, format!("unexpected '{}' after the number {literal}", chars[i])));
@@ -105,6 +90,29 @@ pub fn tokens(text: &str) -> Result<Vec<(Token, usize)>, Fault> {
         }
     }
     Ok(out)
+}
+
+/// The end of the number that starts at `chars[start]`: digits and points, then an exponent
+/// (`e` or `E`, an optional sign, digits) only when a digit follows, so that `2e` and `2e-x` stop
+/// before the `e` and are left for the caller to reject rather than silently split.
+pub(crate) fn number_end(chars: &[char], start: usize) -> usize {
+    let mut i = start;
+    while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
+        i += 1;
+    }
+    if i < chars.len() && (chars[i] == 'e' || chars[i] == 'E') {
+        let mut j = i + 1;
+        if j < chars.len() && (chars[j] == '+' || chars[j] == '-') {
+            j += 1;
+        }
+        if j < chars.len() && chars[j].is_ascii_digit() {
+            i = j;
+            while i < chars.len() && chars[i].is_ascii_digit() {
+                i += 1;
+            }
+        }
+    }
+    i
 }
 
 #[cfg(test)]
