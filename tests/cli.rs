@@ -236,6 +236,11 @@ fn usage_errors_exit_2() {
         &["stiffness", "p.toml", "--frob"],
         &["fit", "p.toml", "--starts", "0"],
         &["fit", "p.toml", "--starts", "two"],
+        // Counts beyond 100000 would be allocated before any work: refused as usage.
+        &["fit", "p.toml", "--starts", "1000000000000"],
+        &["bootstrap", "p.toml", "--runs", "1000000000000000000"],
+        &["bootstrap", "p.toml", "--refit-starts", "1000000"],
+        &["gradcheck", "p.toml", "--repeat", "1000000"],
         &["fit", "p.toml", "--gradient", "backward"],
         &["simulate", "p.toml", "--noise-seed", "-3"],
         &["simulate", "p.toml", "--out"],

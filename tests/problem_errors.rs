@@ -119,6 +119,13 @@ fn option_the_model_lacks() {
     fails_toml(&BASE.replace("kind = \"rc_circuit\"", "kind = \"rc_circuit\"\noptions = { nodes = 2 }"), &["model.options:", "no option 'nodes'"]);
 }
 
+/// The nozzle's node count is bounded: the stiffness analysis forms a dense Jacobian of 2n states.
+#[test]
+fn too_many_nozzle_nodes() {
+    let text = BASE.replace("kind = \"rc_circuit\"", "kind = \"nozzle\"\noptions = { nodes = 9223372036854775807 }");
+    fails_toml(&text, &["model.options:", "option 'nodes'", "at most 1000, got 9223372036854775807"]);
+}
+
 #[test]
 fn option_of_a_wrong_type() {
     fails_toml(&BASE.replace("kind = \"rc_circuit\"", "kind = \"rc_circuit\"\noptions = { nodes = 2.5 }"), &["model.options.\"nodes\"", "string or an integer"]);
@@ -358,6 +365,8 @@ fn tolerances_out_of_range() {
 fn fit_settings_out_of_range() {
     fails_toml(&format!("{BASE}\n[fit]\nloss = \"l3\"\n"), &["line 21", "\"l3\"", "\"huber\""]);
     fails_toml(&format!("{BASE}\n[fit]\nstarts = 0\n"), &["fit.starts", "at least 1, got 0"]);
+    // Every start point is drawn before any runs: an absurd count is refused, not allocated.
+    fails_toml(&format!("{BASE}\n[fit]\nstarts = 9223372036854775807\n"), &["fit.starts", "at most 100000"]);
     fails_toml(&format!("{BASE}\n[fit]\nmax_iter = -3\n"), &["fit.max_iter", "got -3"]);
     fails_toml(&format!("{BASE}\n[fit]\nhuber_delta = -1.0\n"), &["fit.huber_delta", "positive"]);
     fails_toml(&format!("{BASE}\n[fit]\nseed = -1\n"), &["fit.seed"]);

@@ -23,13 +23,13 @@ pub struct Args {
     /// The problem file
     problem: PathBuf,
     /// Number of simulated datasets (refits)
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(2..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(2..=crate::problem::MAX_STARTS))]
     runs: Option<u64>,
     /// Seed of the simulated noise (the fit's multistart keeps the problem's seed)
     #[arg(long, value_name = "S")]
     seed: Option<u64>,
     /// Starts per refit: the first from the estimate, the others from the multistart design
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=crate::problem::MAX_STARTS))]
     refit_starts: u64,
     /// Output folder (default: reports/<name>-bootstrap)
     #[arg(long, value_name = "DIR")]

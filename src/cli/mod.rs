@@ -129,7 +129,7 @@ struct FitOptions {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Number of multistart runs (default: the problem's [fit] starts)
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=crate::problem::MAX_STARTS))]
     starts: Option<u64>,
     /// Seed of the multistart design (default: the problem's [fit] seed)
     #[arg(long, value_name = "S")]

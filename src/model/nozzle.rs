@@ -27,6 +27,9 @@ use super::{
 
 const KIND: &str = "nozzle";
 
+/// Nodes per capacitive layer, at most.
+const MAX_NODES: usize = 1000;
+
 /// How the outer wall is closed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Outer {
@@ -132,10 +135,11 @@ impl Nozzle {
             _ => Outer::Fixed,
         };
         let nodes = settings.integer(&specs[1])?;
-        let n = usize::try_from(nodes).map_err(|_| ModelError::BadOption {
+        // The stiffness analysis forms the dense Jacobian of the 2n states: 1000 nodes is 32 MB.
+        let n = usize::try_from(nodes).ok().filter(|&n| n <= MAX_NODES).ok_or_else(|| ModelError::BadOption {
             kind: KIND.to_string(),
             name: "nodes".to_string(),
-            message: format!("{nodes} nodes do not fit in memory"),
+            message: format!("at most {MAX_NODES}, got {nodes}"),
         })?;
         let per_cell = settings.choice(&specs[2])? == "per_cell";
 

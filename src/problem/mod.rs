@@ -30,6 +30,9 @@ pub const DEFAULT_ATOL: f64 = 1e-10;
 /// Huber's threshold in units of sigma: 95% efficiency at the Gaussian (Huber 1964).
 pub const DEFAULT_HUBER_DELTA: f64 = 1.345;
 pub const DEFAULT_STARTS: usize = 10;
+/// At most this many multistart runs (and bootstrap refits): each start's point is drawn before
+/// any runs, so an absurd count would exhaust memory instead of failing with its name.
+pub const MAX_STARTS: u64 = 100_000;
 pub const DEFAULT_SEED: u64 = 1;
 pub const DEFAULT_MAX_ITER: usize = 200;
 /// The time column of a data file when an experiment does not name one.
@@ -1096,6 +1099,9 @@ impl Loader<'_> {
             }
         };
         let starts = at_least("fit.starts", raw.starts, 1, DEFAULT_STARTS)?;
+        if starts as u64 > MAX_STARTS {
+            return Err(self.invalid("fit.starts", format!("at most {MAX_STARTS}, got {starts}")));
+        }
         let max_iter = at_least("fit.max_iter", raw.max_iter, 1, DEFAULT_MAX_ITER)?;
         let seed = match raw.seed {
             None => DEFAULT_SEED,

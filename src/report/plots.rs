@@ -262,10 +262,15 @@ fn with_unit(name: &str, unit: &str) -> String {
 }
 
 /// A plotting range around the finite values, 5% wider on each side; a single value or none
-/// still gets a range of nonzero width, which plotters needs.
+/// still gets a range of nonzero width, which plotters needs. Values beyond a quarter of the
+/// largest double are clamped there, so that the width stays finite (an infinite range sends
+/// plotters' tick search into an endless loop).
 fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) =
-        values.filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
+    const LIMIT: f64 = f64::MAX / 4.0;
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .map(|v| v.clamp(-LIMIT, LIMIT))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| (l.min(v), h.max(v)));
     if lo > hi {
         return (0.0, 1.0);
     }
@@ -693,6 +698,16 @@ fn observable(s: &FitSummary, e: usize, o: usize) -> Result<(&super::ExperimentF
 mod tests {
     use super::*;
     use crate::report::tests::{check_xml, example};
+
+    /// Data at the ends of the doubles still give a finite range of positive width (an infinite
+    /// one hung plotters' tick search), and ordinary data keep their 5% margins.
+    #[test]
+    fn span_is_finite_for_extreme_values() {
+        let (lo, hi) = span([1e308, -1e308, f64::MAX, f64::NAN].into_iter());
+        assert!(lo.is_finite() && hi.is_finite() && hi > lo, "{lo} {hi}");
+        assert_eq!(span([0.0, 10.0].into_iter()), (-0.5, 10.5));
+        assert_eq!(span(std::iter::empty()), (0.0, 1.0));
+    }
 
     #[test]
     fn file_names_are_safe_stable_and_distinct() {

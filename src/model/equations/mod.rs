@@ -32,6 +32,10 @@ use tape::Tape;
 use super::{Constants, Model, ModelInfo, Quantity, Sparsity};
 use derivatives::Op;
 
+/// Variables whose definitions refer to each other more deeply than this are refused: each level
+/// is a recursion of the lowering (10 000 chained variables overflowed the stack).
+const MAX_VARIABLE_DEPTH: usize = 1_000;
+
 /// A model as written: the keys of SPEC.md, in the file's order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModelText {
@@ -388,6 +392,13 @@ impl Names for Scope<'_> {
                         self.fault_in = self.stack.last().copied();
                     }
                     return Err(Fault::new(column, format!("cycle among variables: {}", chain.join(" -> "))));
+                }
+                if self.stack.len() >= MAX_VARIABLE_DEPTH {
+                    // The fault is in the text that makes the reference, as for a cycle.
+                    if self.fault_in.is_none() {
+                        self.fault_in = self.stack.last().copied();
+                    }
+                    return Err(Fault::new(column, format!("variables refer through more than {MAX_VARIABLE_DEPTH} levels")));
                 }
                 // The variable being compiled at the top is on the stack too, so that a cycle
                 // through it is seen.

@@ -39,6 +39,9 @@ pub enum ExprKind {
 /// Parses one expression; the whole text must be used.
 pub fn parse(text: &str) -> Result<Expr, Fault> {
     let toks = tokens(text)?;
+    if toks.len() > MAX_TOKENS {
+        return Err(Fault::new(toks[MAX_TOKENS].1, format!("expression longer than {MAX_TOKENS} tokens: split it into variables")));
+    }
     let end = text.chars().count() + 1;
     let mut p = Parser { toks, at: 0, end };
     if p.toks.is_empty() {
@@ -55,6 +58,10 @@ pub fn parse(text: &str) -> Result<Expr, Fault> {
 /// Nesting deeper than this is refused: the recursion would otherwise overflow the stack on a
 /// hostile or mistaken input (a thousand opening parentheses).
 const MAX_DEPTH: usize = 100;
+
+/// Longer expressions are refused: a chain `a + b + ...` is not nested in the text but its tree
+/// is as deep as it is long, and lowering it recurses (30 000 terms overflowed the stack).
+const MAX_TOKENS: usize = 10_000;
 
 struct Parser {
     toks: Vec<(Token, usize)>,
@@ -278,5 +285,10 @@ mod tests {
         assert!(parse(&text).is_err());
         let minus = "-".repeat(10_000) + "1";
         assert!(parse(&minus).is_err());
+        // A flat chain is not nested in the text, but its tree is as deep as it is long.
+        let chain = vec!["x"; 30_000].join(" + ");
+        let fault = parse(&chain).unwrap_err();
+        assert!(fault.message.contains("longer than 10000 tokens"), "{fault:?}");
+        assert!(parse(&vec!["x"; 4_000].join(" + ")).is_ok());
     }
 }

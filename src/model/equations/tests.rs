@@ -219,6 +219,16 @@ fn each_fault_names_its_key_and_column() {
         ),
         (with(&|t| t.variables = pairs(&[("drag", "drag + 1")])), "[model.variables] drag: column 1: cycle among variables: drag -> drag"),
         (with(&|t| t.variables = pairs(&[("drag", "q"), ("q", "v*zz")])), "[model.variables] q: column 3: unknown name 'zz'"),
+        (
+            with(&|t| {
+                // drag -> v1 -> v2 -> ... -> v1500: each level a recursion of the lowering.
+                let mut chain: Vec<(String, String)> = (1..1500).map(|i| (format!("v{i}"), format!("v{} + 1", i + 1))).collect();
+                chain.push(("v1500".into(), "v".into()));
+                chain.push(("drag".into(), "v1".into()));
+                t.variables = chain;
+            }),
+            "[model.variables] v1000: column 1: variables refer through more than 1000 levels",
+        ),
         (with(&|t| t.outputs[0].1 = "x < 1".into()), "[model.outputs] energy: column 3: this is a condition"),
         (with(&|t| t.breakpoints = vec!["x + 1".into()]), "model.breakpoints[1]: column 1: 'x' is a state"),
         (with(&|t| t.parameters.push(q("x", 1.0))), "[model.parameters] x: 'x' is already a state"),
