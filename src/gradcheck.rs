@@ -24,10 +24,10 @@
 //! room for a stability amplification of ten. (Where the continuous adjoint replaces the
 //! discrete one, for an explicit method on a stiff problem, it is the gradient of the exact
 //! solution's objective to within the same integration error, and held to the same tolerance.)
-//! Against finite differences
-//! `TOL_FD_FACTOR * rtol^(4/5)` is added. Components are compared relative to the
-//! larger of the pair plus a floor of the same tolerance times the largest component, so that a
-//! component near zero beside large ones is not judged on its own roundoff.
+//! Against finite differences `TOL_FD_FACTOR * rtol^(4/5)` is added. Components are compared
+//! relative to the larger of the pair, or to a thousandth of the largest component when they are
+//! smaller (`FLOOR`), so that a component that cancels to near zero beside large ones is not
+//! judged on its own rounding.
 
 use std::time::Instant;
 
@@ -107,12 +107,18 @@ impl GradientCheck {
     }
 }
 
-/// The largest `|a_k - b_k| / (max(|a_k|, |b_k|) + floor)` with `floor = tol * max_k |a_k|`.
-pub fn scaled_difference(a: &[f64], b: &[f64], tol: f64) -> f64 {
+/// The largest `|a_k - b_k| / max(|a_k|, |b_k|, floor)` with `floor = FLOOR * max_k |a_k|`.
+pub fn scaled_difference(a: &[f64], b: &[f64]) -> f64 {
     let largest = a.iter().chain(b).fold(0.0f64, |m, v| m.max(v.abs()));
-    let floor = (tol * largest).max(f64::MIN_POSITIVE);
-    a.iter().zip(b).map(|(x, y)| (x - y).abs() / (x.abs().max(y.abs()) + floor)).fold(0.0, f64::max)
+    let floor = (FLOOR * largest).max(f64::MIN_POSITIVE);
+    a.iter().zip(b).map(|(x, y)| (x - y).abs() / x.abs().max(y.abs()).max(floor)).fold(0.0, f64::max)
 }
+
+/// Components below this fraction of the largest are compared against it instead of against
+/// themselves: each gradient's error is the integration error of the sums that make a component,
+/// which for a component cancelling to near zero is set by those sums, not by what is left (a
+/// component of 1e-10 beside 0.2 differing by 3e-14 is agreement, not a fault).
+const FLOOR: f64 = 1e-3;
 
 /// The objective as a function of the residuals: its value and dPhi/dr_i.
 struct Objective {
@@ -246,9 +252,9 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
     Ok(GradientCheck {
         parameters: config.parameters.iter().map(|q| q.name.clone()).collect(),
         objective: objective.value(&r0),
-        forward_adjoint: scaled_difference(&forward, &adjoint, tol_exact),
-        forward_fd: scaled_difference(&forward, &fd, tol_fd),
-        adjoint_fd: scaled_difference(&adjoint, &fd, tol_fd),
+        forward_adjoint: scaled_difference(&forward, &adjoint),
+        forward_fd: scaled_difference(&forward, &fd),
+        adjoint_fd: scaled_difference(&adjoint, &fd),
         forward: Gradient { values: forward, wall_s: forward_s },
         adjoint: Gradient { values: adjoint, wall_s: adjoint_s },
         fd: Gradient { values: fd, wall_s: fd_s },
@@ -260,4 +266,19 @@ pub fn check(problem: &Problem, repeat: usize) -> Result<GradientCheck, Gradchec
         adjoint_work,
         adjoint_continuous,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Relative to each component, down to a thousandth of the largest: a 1% error in a
+    /// component a hundredth of the largest counts as 1%, rounding in one that cancelled to
+    /// 1e-10 beside 0.2 counts as nothing.
+    #[test]
+    fn differences_are_relative_down_to_the_floor() {
+        assert!((scaled_difference(&[1.0, 0.01], &[1.0, 0.0101]) - 1e-4 / 0.0101).abs() < 1e-12);
+        assert!(scaled_difference(&[0.198705, -6.68384e-10], &[0.198705, -6.68417e-10]) < 1e-9);
+        assert_eq!(scaled_difference(&[0.0, 0.0], &[0.0, 0.0]), 0.0);
+    }
 }

@@ -17,13 +17,17 @@ pub struct Args {
     #[arg(long)]
     json: bool,
     /// Time each gradient (and the plain solve) as the median of N runs
-    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1000))]
     repeat: u64,
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
     let problem = Problem::load(&args.problem)?;
-    let check = gradcheck::check(&problem, args.repeat as usize).map_err(|e| anyhow::Error::new(e).context(super::shown(&args.problem)))?;
+    let check = gradcheck::check(&problem, args.repeat as usize).map_err(|e| match e {
+        // A problem error names its file already.
+        gradcheck::GradcheckError::Fit(e) => super::fit_error(e, &args.problem),
+        other => anyhow::Error::new(other).context(super::shown(&args.problem)),
+    })?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&to_json(&check))?);
     } else {
