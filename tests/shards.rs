@@ -4,54 +4,13 @@
 //! shard and what differs; a missing shard is named with exit 1, and `--partial` marks the
 //! result incomplete with the missing units, in the JSON and at the top of the report.
 
+mod cli_support;
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
 use serde_json::Value;
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-fn ident(cwd: &Path, args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_ident")).args(args).current_dir(cwd).output().expect("ident runs");
-    Run { code: out.status.code(), stdout: String::from_utf8_lossy(&out.stdout).into(), stderr: String::from_utf8_lossy(&out.stderr).into() }
-}
-
-fn succeeded(run: &Run, what: &str) {
-    assert_eq!(run.code, Some(0), "{what}: exit {:?}\nstdout:\n{}\nstderr:\n{}", run.code, run.stdout, run.stderr);
-}
-
-/// Exit 1 with one line on stderr that says each of `says`.
-fn refused(run: &Run, says: &[&str]) -> String {
-    assert_eq!(run.code, Some(1), "stdout:\n{}\nstderr:\n{}", run.stdout, run.stderr);
-    let line = run.stderr.strip_suffix('\n').unwrap_or(&run.stderr).to_string();
-    assert!(!line.is_empty() && !line.contains('\n'), "not one line: {:?}", run.stderr);
-    for s in says {
-        assert!(line.contains(s), "{line:?} does not say {s:?}");
-    }
-    line
-}
-
-fn json(path: &Path) -> Value {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-/// `value` without its wall-clock times, the one thing two runs of the same work may differ in.
-fn without_wall_times(value: &Value) -> Value {
-    match value {
-        Value::Object(map) => Value::Object(
-            map.iter().filter(|(k, _)| !k.starts_with("wall") && !k.ends_with("wall_s")).map(|(k, v)| (k.clone(), without_wall_times(v))).collect(),
-        ),
-        Value::Array(items) => Value::Array(items.iter().map(without_wall_times).collect()),
-        other => other.clone(),
-    }
-}
+use cli_support::{assert_failure, assert_same_json, assert_success, ident, json};
 
 fn problem(name: &str) -> String {
     common::root().join("problems").join(format!("{name}.toml")).to_string_lossy().into_owned()
@@ -62,16 +21,16 @@ fn problem(name: &str) -> String {
 fn sharded_and_unsharded(here: &Path, there: &Path, command: &str, problem: &str, shards: usize, options: &[&str]) {
     let mut args = vec![command, problem, "--out", "out", "--quiet"];
     args.extend_from_slice(options);
-    succeeded(&ident(here, &args), "the unsharded run");
+    assert_success(&ident(here, &args));
     // The shards in reverse order: nothing may depend on which ran first.
     for k in (0..shards).rev() {
         let spec = format!("{k}/{shards}");
         let mut line = args.clone();
         line.extend(["--shard", spec.as_str()]);
-        succeeded(&ident(there, &line), &format!("shard {spec}"));
+        assert_success(&ident(there, &line));
     }
     let merged = ident(there, &["merge", "out"]);
-    succeeded(&merged, "ident merge");
+    assert_success(&merged);
     // The merge says what each shard contributed.
     assert!(merged.stdout.contains(&format!("merging {shards} shard(s) of `ident {command}`")), "{}", merged.stdout);
     assert!(merged.stdout.contains(&format!("0-of-{shards}.json: ")), "{}", merged.stdout);
@@ -98,8 +57,7 @@ fn outputs(dir: &Path) -> Vec<String> {
 }
 
 fn same_json(here: &Path, there: &Path, file: &str) {
-    let (a, b) = (json(&here.join("out").join(file)), json(&there.join("out").join(file)));
-    assert_eq!(without_wall_times(&b), without_wall_times(&a), "{file}: the merge differs from the unsharded run");
+    assert_same_json(&here.join("out").join(file), &there.join("out").join(file));
 }
 
 #[test]
@@ -153,7 +111,7 @@ fn copied_ex4(scratch: &common::Scratch) -> PathBuf {
 fn shard(dir: &Path, command: &str, spec: &str, options: &[&str]) {
     let mut args = vec![command, "problems/ex4.toml", "--out", "out", "--quiet", "--shard", spec];
     args.extend_from_slice(options);
-    succeeded(&ident(dir, &args), &format!("shard {spec}"));
+    assert_success(&ident(dir, &args));
 }
 
 #[test]
@@ -164,22 +122,22 @@ fn the_merge_refuses_shards_of_another_setting_version_or_problem_naming_the_sha
     // Another setting.
     shard(dir, "fit", "0/2", &["--starts", "6"]);
     shard(dir, "fit", "1/2", &["--starts", "7"]);
-    refused(&ident(dir, &["merge", "out"]), &["1-of-2.json", "setting starts is 7, not 6"]);
+    assert_failure(&ident(dir, &["merge", "out"]), &["1-of-2.json", "setting starts is 7, not 6"]);
     assert!(!scratch.path("out/fit.json").exists());
     // A rerun of a shard into a folder that holds its file of another run is refused before it
     // does any work, rather than mixing the two.
     let rerun = ident(dir, &["fit", "problems/ex4.toml", "--out", "out", "--quiet", "--shard", "1/2", "--starts", "6"]);
-    refused(&rerun, &["1-of-2.json", "setting starts is 7, not 6", "remove it"]);
+    assert_failure(&rerun, &["1-of-2.json", "setting starts is 7, not 6", "remove it"]);
     let one = scratch.path("out/shards/1-of-2.json");
     std::fs::remove_file(&one).unwrap();
     shard(dir, "fit", "1/2", &["--starts", "6"]);
-    succeeded(&ident(dir, &["merge", "out", "--quiet"]), "the merge of agreeing shards");
+    assert_success(&ident(dir, &["merge", "out", "--quiet"]));
     // Another version of ident.
     let mut file = json(&one);
     let version = file["ident_version"].as_str().unwrap().to_string();
     file["ident_version"] = Value::from("0.0.1");
     std::fs::write(&one, serde_json::to_string(&file).unwrap()).unwrap();
-    refused(&ident(dir, &["merge", "out"]), &["1-of-2.json", &format!("made by ident 0.0.1, not {version}")]);
+    assert_failure(&ident(dir, &["merge", "out"]), &["1-of-2.json", &format!("made by ident 0.0.1, not {version}")]);
     // Another problem: the data file edited between the shards.
     std::fs::remove_file(&one).unwrap();
     let data = scratch.path("datasets/ex4_profile.csv");
@@ -187,21 +145,21 @@ fn the_merge_refuses_shards_of_another_setting_version_or_problem_naming_the_sha
     text.push('\n');
     std::fs::write(&data, &text).unwrap();
     shard(dir, "fit", "1/2", &["--starts", "6"]);
-    refused(&ident(dir, &["merge", "out"]), &["1-of-2.json", "digest differs"]);
+    assert_failure(&ident(dir, &["merge", "out"]), &["1-of-2.json", "digest differs"]);
     // The problem edited after both shards ran: the merge would not fit what they fitted.
     std::fs::remove_file(scratch.path("out/shards/0-of-2.json")).unwrap();
     shard(dir, "fit", "0/2", &["--starts", "6"]);
-    succeeded(&ident(dir, &["merge", "out", "--quiet"]), "the merge of shards of the edited data");
+    assert_success(&ident(dir, &["merge", "out", "--quiet"]));
     let mut problem = std::fs::read_to_string(&toml).unwrap();
     problem.push_str("\n# edited\n");
     std::fs::write(&toml, problem).unwrap();
-    refused(&ident(dir, &["merge", "out"]), &["changed since the shards ran", "ex4.toml"]);
+    assert_failure(&ident(dir, &["merge", "out"]), &["changed since the shards ran", "ex4.toml"]);
     // A shard of another command in the same folder.
     let other = common::Scratch::new("shards-refused-command");
     copied_ex4(&other);
     shard(&other.0, "fit", "0/2", &[]);
     shard(&other.0, "bootstrap", "1/2", &["--runs", "4"]);
-    refused(&ident(&other.0, &["merge", "out"]), &["1-of-2.json", "`ident bootstrap`, not `ident fit`"]);
+    assert_failure(&ident(&other.0, &["merge", "out"]), &["1-of-2.json", "`ident bootstrap`, not `ident fit`"]);
 }
 
 /// The missing units listed in `value`, which must be marked incomplete.
@@ -227,10 +185,11 @@ fn a_missing_shard_is_named_and_partial_marks_each_result_incomplete() {
         let _ = std::fs::remove_dir_all(scratch.path("out"));
         shard(dir, command, "0/3", &options);
         shard(dir, command, "2/3", &options);
-        let line = refused(&ident(dir, &["merge", "out"]), &["1-of-3.json", "--partial"]);
+        let refusal = ident(dir, &["merge", "out"]);
+        let line = assert_failure(&refusal, &["1-of-3.json", "--partial"]);
         assert!(!line.contains("0-of-3") && !line.contains("2-of-3"), "{line}");
         let merged = ident(dir, &["merge", "out", "--partial"]);
-        succeeded(&merged, &format!("ident merge --partial of {command}"));
+        assert_success(&merged);
         assert!(merged.stdout.contains("1-of-3.json: missing"), "{}", merged.stdout);
         let file = format!("out/{command}.json");
         let value = json(&scratch.path(&file));
@@ -255,10 +214,10 @@ fn a_partial_merge_of_a_check_names_the_problems_not_checked() {
     let scratch = common::Scratch::new("shards-check");
     let (ex1, ex2) = (problem("ex1"), problem("ex2"));
     for k in ["0/2", "1/2"] {
-        succeeded(&ident(&scratch.0, &["check", &ex1, &ex2, "--out", "out", "--shard", k]), &format!("check shard {k}"));
+        assert_success(&ident(&scratch.0, &["check", &ex1, &ex2, "--out", "out", "--shard", k]));
     }
     let whole = ident(&scratch.0, &["merge", "out"]);
-    succeeded(&whole, "the merge of a check");
+    assert_success(&whole);
     assert!(whole.stdout.lines().last().is_some_and(|l| l.ends_with(" passed, 0 failed")), "{}", whole.stdout);
     std::fs::remove_file(scratch.path("out/shards/1-of-2.json")).unwrap();
     let partial = ident(&scratch.0, &["merge", "out", "--partial"]);

@@ -7,6 +7,7 @@
 //! configuration). Without a reachable cluster the tests say so on stderr and pass, unless
 //! IDENT_SLURM_TESTS=required (as `.ci/run` sets it), which makes a missing cluster a failure.
 
+mod cli_support;
 mod common;
 
 use std::io::Write as _;
@@ -16,14 +17,12 @@ use std::time::{Duration, Instant};
 
 use serde_json::Value;
 
+use cli_support::{assert_failure, assert_same_json, assert_success, ident, ident_with_env, json, Run};
+
 /// How long a whole submitted run may take before the test gives up. The runs here need a few
 /// CPU-seconds each; the bound leaves room for the other tests' jobs queued on the same two
 /// CPUs and for a machine loaded by compilations.
 const RUN_BOUND: Duration = Duration::from_secs(600);
-
-fn ident_binary() -> &'static str {
-    env!("CARGO_BIN_EXE_ident")
-}
 
 /// Whether the tests may use a cluster: true when `sinfo` answers; otherwise false with the
 /// reason on stderr (written past the test harness' capture, so that a skip is seen), or a
@@ -44,21 +43,6 @@ fn cluster() -> bool {
         "skipped: no Slurm cluster ({reason}); run `.ci/slurm-cluster start` and export SLURM_CONF to run the Slurm tests"
     );
     false
-}
-
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
-fn ident(cwd: &Path, args: &[&str]) -> Run {
-    let out = Command::new(ident_binary()).args(args).current_dir(cwd).output().expect("ident runs");
-    Run { code: out.status.code(), stdout: String::from_utf8_lossy(&out.stdout).into(), stderr: String::from_utf8_lossy(&out.stderr).into() }
-}
-
-fn succeeded(run: &Run, what: &str) {
-    assert_eq!(run.code, Some(0), "{what}: exit {:?}\nstdout:\n{}\nstderr:\n{}", run.code, run.stdout, run.stderr);
 }
 
 /// Submitted jobs, cancelled when the test ends, so that a failing test leaves nothing queued
@@ -114,29 +98,8 @@ fn states(job: &str) -> Vec<String> {
         .collect()
 }
 
-fn json(path: &Path) -> Value {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
-/// `value` without its wall-clock times (`wall_s`, `fit_wall_s`, ...), the one thing two runs
-/// of the same work may differ in.
-fn without_wall_times(value: &Value) -> Value {
-    match value {
-        Value::Object(map) => Value::Object(
-            map.iter().filter(|(k, _)| !k.starts_with("wall") && !k.ends_with("wall_s")).map(|(k, v)| (k.clone(), without_wall_times(v))).collect(),
-        ),
-        Value::Array(items) => Value::Array(items.iter().map(without_wall_times).collect()),
-        other => other.clone(),
-    }
-}
-
-/// Asserts that the JSON `file` of two output folders holds the same numbers, bit for bit
-/// (serde_json writes the shortest text that reads back to the same f64, so equal text is
-/// equal bits), wall times aside.
 fn same_json(sharded: &Path, unsharded: &Path, file: &str) {
-    let (a, b) = (json(&sharded.join(file)), json(&unsharded.join(file)));
-    assert_eq!(without_wall_times(&a), without_wall_times(&b), "{file} differs between {} and {}", sharded.display(), unsharded.display());
+    assert_same_json(&sharded.join(file), &unsharded.join(file));
 }
 
 fn problem(name: &str) -> String {
@@ -151,7 +114,7 @@ fn run_on_the_cluster(dir: &Path, command: &str, problem: &str, shards: usize, o
     let mut args = vec!["slurm", command, problem, "--shards", &shards, "--out", &out, "--submit", "--"];
     args.extend_from_slice(options);
     let run = ident(&common::root(), &args);
-    succeeded(&run, "ident slurm --submit");
+    assert_success(&run);
     let mut guard = Submitted(Vec::new());
     let (array, merge) = submitted_into(&run, &mut guard);
     let array = array.expect("an array job");
@@ -166,7 +129,7 @@ fn run_here(dir: &Path, command: &str, problem: &str, options: &[&str]) {
     let out = dir.to_string_lossy();
     let mut args = vec![command, problem, "--out", &out];
     args.extend_from_slice(options);
-    succeeded(&ident(&common::root(), &args), "the unsharded run");
+    assert_success(&ident(&common::root(), &args));
 }
 
 /// A fresh folder, removed when the returned value is dropped.
@@ -242,7 +205,7 @@ fn a_shard_stopped_by_sigterm_and_resubmitted_changes_nothing() {
         ident(&common::root(), &args)
     };
     let first = slurm("--submit");
-    succeeded(&first, "ident slurm --submit");
+    assert_success(&first);
     let mut guard = Submitted(Vec::new());
     let (array, merge) = submitted_into(&first, &mut guard);
     let array = array.expect("an array job");
@@ -267,7 +230,7 @@ fn a_shard_stopped_by_sigterm_and_resubmitted_changes_nothing() {
     assert!(!sharded.join("fit.json").exists(), "merged without shard 1");
 
     let again = slurm("--resume");
-    succeeded(&again, "ident slurm --resume");
+    assert_success(&again);
     assert!(again.stdout.contains(": 1 shard(s) of 4 (1)"), "only shard 1 is resubmitted:\n{}", again.stdout);
     let (array, merge) = submitted_into(&again, &mut guard);
     let array = array.expect("an array job");
@@ -277,7 +240,7 @@ fn a_shard_stopped_by_sigterm_and_resubmitted_changes_nothing() {
     same_json(&sharded, &unsharded, "fit.json");
     // A resubmission when every shard is finished submits the merge alone.
     let done = slurm("--resume");
-    succeeded(&done, "ident slurm --resume with every shard finished");
+    assert_success(&done);
     let (array, merge) = submitted_into(&done, &mut guard);
     assert_eq!(array, None, "{}", done.stdout);
     wait_for(&[&merge]);
@@ -301,7 +264,7 @@ fn a_merge_with_a_missing_shard_names_it_and_partial_marks_the_result_incomplete
     assert!(!line.contains('\n') && line.contains("2-of-4"), "{line}");
     assert!(!sharded.join("fit.json").exists(), "a refused merge wrote fit.json");
     let partial = ident(&common::root(), &["merge", &dir, "--partial"]);
-    succeeded(&partial, "ident merge --partial");
+    assert_success(&partial);
     let fit = json(&sharded.join("fit.json"));
     assert_eq!(fit["incomplete"], Value::Bool(true));
     // Shard 2 of 4 did the starts u with u mod 4 = 2.
@@ -316,8 +279,7 @@ fn a_merge_with_a_missing_shard_names_it_and_partial_marks_the_result_incomplete
 /// Runs `ident args` from the repository with PATH holding only `path` (no Slurm there unless
 /// the test put a stand-in in it).
 fn ident_with_path(path: &Path, args: &[&str]) -> Run {
-    let out = Command::new(ident_binary()).args(args).current_dir(common::root()).env("PATH", path).output().expect("ident runs");
-    Run { code: out.status.code(), stdout: String::from_utf8_lossy(&out.stdout).into(), stderr: String::from_utf8_lossy(&out.stderr).into() }
+    ident_with_env(&common::root(), args, &[("PATH", path.as_os_str())])
 }
 
 /// A stand-in `sbatch` that records its arguments, one call a line, and answers `answer`
@@ -332,22 +294,13 @@ fn fake_sbatch(dir: &Path, answer: &str, status: i32) {
     std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).unwrap();
 }
 
-fn one_line_failure(run: &Run, says: &[&str]) {
-    assert_eq!(run.code, Some(1), "stdout:\n{}\nstderr:\n{}", run.stdout, run.stderr);
-    let line = run.stderr.strip_suffix('\n').unwrap_or(&run.stderr);
-    assert!(!line.is_empty() && !line.contains('\n'), "not one line: {:?}", run.stderr);
-    for s in says {
-        assert!(line.contains(s), "{line:?} does not say {s:?}");
-    }
-}
-
 #[test]
 fn without_submit_the_scripts_are_written_into_dir_and_nothing_else() {
     let kept = scratch("slurm-write");
     let out = kept.0.join("run");
     let out_text = out.to_string_lossy().into_owned();
     let run = ident_with_path(&kept.0, &["slurm", "fit", &problem("ex4"), "--shards", "3", "--out", &out_text, "--cpus", "2", "--", "--starts", "9"]);
-    succeeded(&run, "ident slurm without --submit");
+    assert_success(&run);
     let array = std::fs::read_to_string(out.join("slurm/array.sbatch")).unwrap();
     assert!(array.contains("#SBATCH --array=0-2\n") && array.contains("#SBATCH --cpus-per-task=2\n"), "{array}");
     assert!(array.contains(&format!("--starts 9 --out {out_text} --shard \"${{SLURM_ARRAY_TASK_ID}}/3\"")), "{array}");
@@ -368,7 +321,7 @@ fn submit_sends_the_array_then_the_merge_after_it() {
     fake_sbatch(&kept.0, "4711\\;cluster", 0);
     let out = kept.0.join("run").to_string_lossy().into_owned();
     let run = ident_with_path(&kept.0, &["slurm", "fit", &problem("ex4"), "--shards", "2", "--out", &out, "--submit"]);
-    succeeded(&run, "ident slurm --submit with a stand-in sbatch");
+    assert_success(&run);
     let calls = std::fs::read_to_string(kept.0.join("calls")).unwrap();
     let calls: Vec<&str> = calls.lines().collect();
     assert_eq!(calls, [format!("--parsable {out}/slurm/array.sbatch"), format!("--parsable --dependency=afterok:4711 {out}/slurm/merge.sbatch")]);
@@ -382,13 +335,13 @@ fn a_missing_or_failing_sbatch_is_one_line_and_exit_1() {
     let out = kept.0.join("run").to_string_lossy().into_owned();
     let ex4 = problem("ex4");
     let run = ident_with_path(&kept.0, &["slurm", "fit", &ex4, "--shards", "2", "--out", &out, "--submit"]);
-    one_line_failure(&run, &["sbatch is not on PATH", "array.sbatch"]);
+    assert_failure(&run, &["sbatch is not on PATH", "array.sbatch"]);
     fake_sbatch(&kept.0, "sbatch: error: Batch job submission failed: Invalid partition name specified", 1);
     let run = ident_with_path(&kept.0, &["slurm", "fit", &ex4, "--shards", "2", "--out", &out, "--submit", "--partition", "nosuch"]);
-    one_line_failure(&run, &["sbatch", "failed", "Invalid partition name"]);
+    assert_failure(&run, &["sbatch", "failed", "Invalid partition name"]);
     fake_sbatch(&kept.0, "", 0);
     let run = ident_with_path(&kept.0, &["slurm", "fit", &ex4, "--shards", "2", "--out", &out, "--submit"]);
-    one_line_failure(&run, &["printed no job id"]);
+    assert_failure(&run, &["printed no job id"]);
 }
 
 #[test]
@@ -412,21 +365,21 @@ fn bad_requests_are_refused_before_anything_is_submitted() {
             line.splice(3..3, args.iter().copied());
         }
         let run = ident_with_path(&kept.0, &line);
-        one_line_failure(&run, &says);
+        assert_failure(&run, &says);
     }
     let run = ident_with_path(&kept.0, &["slurm", "compare", &ex4, "--shards", "2", "--out", &out]);
-    one_line_failure(&run, &["two or more"]);
+    assert_failure(&run, &["two or more"]);
     let run = ident_with_path(&kept.0, &["slurm", "fit", &ex4, &ex1, "--shards", "2", "--out", &out]);
-    one_line_failure(&run, &["one problem file"]);
+    assert_failure(&run, &["one problem file"]);
     let spaced = kept.0.join("a run").to_string_lossy().into_owned();
     let run = ident_with_path(&kept.0, &["slurm", "fit", &ex4, "--shards", "2", "--out", &spaced]);
-    one_line_failure(&run, &["a run", "#SBATCH"]);
+    assert_failure(&run, &["a run", "#SBATCH"]);
     assert!(!kept.0.join("calls").exists(), "sbatch was called");
     // A problem file at fault is named as every command names it.
     let bad = kept.0.join("bad.toml");
     std::fs::write(&bad, "name = \"x\"\n").unwrap();
     let run = ident_with_path(&kept.0, &["slurm", "fit", &bad.to_string_lossy(), "--shards", "2", "--out", &out]);
-    one_line_failure(&run, &["bad.toml"]);
+    assert_failure(&run, &["bad.toml"]);
     // Wrong usage is clap's: exit 2.
     let run = ident_with_path(&kept.0, &["slurm", "fit", &ex4, "--shards", "0"]);
     assert_eq!(run.code, Some(2), "{}", run.stderr);

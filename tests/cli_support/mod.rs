@@ -4,8 +4,11 @@
 
 #![allow(dead_code)]
 
+use std::ffi::OsStr;
 use std::path::Path;
 use std::process::Command;
+
+use serde_json::Value;
 
 /// One finished run of the binary.
 pub struct Run {
@@ -24,11 +27,18 @@ impl std::fmt::Display for Run {
 
 /// Runs `ident args...` in folder `cwd`, with no terminal attached (so no progress bar).
 pub fn ident(cwd: &Path, args: &[&str]) -> Run {
+    ident_with_env(cwd, args, &[])
+}
+
+/// `ident` as above with `env` added to (or replacing in) the environment, e.g. a PATH that
+/// holds only a stand-in for an outside program.
+pub fn ident_with_env(cwd: &Path, args: &[&str], env: &[(&str, &OsStr)]) -> Run {
     let output = Command::new(env!("CARGO_BIN_EXE_ident"))
         .args(args)
         .current_dir(cwd)
         .env_remove("RUST_BACKTRACE")
         .env_remove("RUST_LIB_BACKTRACE")
+        .envs(env.iter().copied())
         .output()
         .expect("the ident binary runs");
     let run = Run {
@@ -98,4 +108,29 @@ impl Table {
         let j = self.header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name} in {:?}", self.header));
         self.rows.iter().map(|r| r[j]).collect()
     }
+}
+
+/// A JSON file written by `ident`.
+pub fn json(path: &Path) -> Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// `value` without its wall-clock times (`wall_s`, `fit_wall_s`, ...), the one thing two runs of
+/// the same work may differ in.
+pub fn without_wall_times(value: &Value) -> Value {
+    match value {
+        Value::Object(map) => Value::Object(
+            map.iter().filter(|(k, _)| !k.starts_with("wall") && !k.ends_with("wall_s")).map(|(k, v)| (k.clone(), without_wall_times(v))).collect(),
+        ),
+        Value::Array(items) => Value::Array(items.iter().map(without_wall_times).collect()),
+        other => other.clone(),
+    }
+}
+
+/// Asserts that the JSON files `a` and `b` hold the same numbers bit for bit (serde_json writes
+/// the shortest text that reads back to the same f64, so equal text is equal bits), wall times
+/// aside.
+pub fn assert_same_json(a: &Path, b: &Path) {
+    assert_eq!(without_wall_times(&json(a)), without_wall_times(&json(b)), "{} and {} differ", a.display(), b.display());
 }
