@@ -68,3 +68,31 @@ fn elowitz_observable_is_log10_normal() {
     assert_eq!(o.noise, "noiseParameter1_fluorescence");
     assert!(d.priors.is_empty(), "the problem has no objective priors");
 }
+
+/// Boehm's sigmas are noise formulas (`noiseParameter1_<observable>`, mapped per measurement row
+/// onto the parameters `sd_<observable>`): the report's experiment table names the noise output
+/// and its value at the fit, which must be the fitted `sd_` parameter's estimate.
+#[test]
+fn boehm_noise_formulas_are_named_with_their_value_at_the_fit() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let out = std::env::temp_dir().join(format!("ident-petab-report-sigma-{}", std::process::id()));
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_ident"))
+        .args(["fit", "problems/petab-boehm.toml", "--starts", "1", "--quiet", "--out"])
+        .arg(&out)
+        .current_dir(root)
+        .status()
+        .expect("ident runs");
+    assert!(status.success());
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let fit: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).unwrap()).unwrap();
+    for observable in ["pSTAT5A_rel", "pSTAT5B_rel", "rSTAT5A_rel"] {
+        let named = format!("(sigma output `sigma_{observable}`, ");
+        let at = report.find(&named).unwrap_or_else(|| panic!("{observable}'s noise output is not named:\n{report}"));
+        let shown: f64 = report[at + named.len()..].split(')').next().unwrap().parse().expect("one number: the sigma is constant over samples");
+        let sd = fit["parameters"].as_array().unwrap().iter().find(|p| p["name"] == format!("sd_{observable}")).expect("the sd parameter");
+        let estimate = sd["estimate"].as_f64().unwrap();
+        // The report prints three significant digits: half a unit in the third digit.
+        assert!((shown - estimate).abs() <= 0.005 * estimate, "{observable}: shown {shown}, estimate {estimate}");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

@@ -147,9 +147,14 @@ fn summary(out: &mut String, s: &FitSummary) -> fmt::Result {
                 .observables
                 .iter()
                 .map(|o| {
-                    let sigma =
-                        if o.sigma_estimated { format!("estimated, {}", sig(o.sigma, 3)) } else { sig(o.sigma, 3) };
-                    format!("{} from column {} (sigma {} {})", code(&o.output), code(&o.column), sigma, o.unit)
+                    let sigma = match &o.sigma_output {
+                        Some(s) if s.min < s.max => format!("output {}, {} to {}", code(&s.output), sig(s.min, 3), sig(s.max, 3)),
+                        Some(s) => format!("output {}, {}", code(&s.output), sig(s.min, 3)),
+                        None if o.sigma_estimated => format!("estimated, {}", sig(o.sigma, 3)),
+                        None => sig(o.sigma, 3),
+                    };
+                    let unit = if o.unit.is_empty() { String::new() } else { format!(" {}", o.unit) };
+                    format!("{} from column {} (sigma {sigma}{unit})", code(&o.output), code(&o.column))
                 })
                 .collect::<Vec<_>>()
                 .join("; ");

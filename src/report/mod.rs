@@ -259,6 +259,14 @@ pub struct ExperimentFit {
 
 /// One observed output of one experiment. `times`, `data`, `model` and `residuals` have one entry
 /// per sample time.
+/// A noise level that is a model output, so varies from sample to sample.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SampleSigma {
+    pub output: String,
+    pub min: f64,
+    pub max: f64,
+}
+
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct ObservableFit {
     /// The model output.
@@ -270,6 +278,9 @@ pub struct ObservableFit {
     pub sigma: f64,
     /// sigma = "estimate" in the problem file.
     pub sigma_estimated: bool,
+    /// Where sigma is a model output evaluated at each sample (a noise formula): that output's
+    /// name and the smallest and largest value it took at the fit (`sigma` is then NaN).
+    pub sigma_output: Option<SampleSigma>,
     pub times: Vec<f64>,
     /// Measured values; NaN where the cell was skipped.
     pub data: Vec<f64>,
@@ -520,6 +531,7 @@ pub(crate) mod tests {
                 unit: unit.into(),
                 sigma,
                 sigma_estimated: output == "i",
+                sigma_output: None,
                 times: times.clone(),
                 rmse: rmse(&data, &model),
                 fit_percent: fit_percent(&data, &model),

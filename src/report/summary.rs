@@ -7,7 +7,7 @@ use crate::problem::{self, Problem, Sigma, Target};
 
 use super::{
     ConstraintRow, Counters, EquationsRow, InputRow, WarmUpCounters, ExperimentFit, FitSummary, FixedParameter, Goodness, IntegratorRow, MultistartRow,
-    ObservableFit, ParameterRow, RegularizationRow, Scale, StiffnessRow,
+    ObservableFit, ParameterRow, RegularizationRow, SampleSigma, Scale, StiffnessRow,
 };
 
 /// The summary of `run`, a fit of `problem`; `command` reproduces it.
@@ -136,13 +136,15 @@ fn summarise_fit(problem: &Problem, run: &FitRun, command: &str) -> FitSummary {
                 .enumerate()
                 .map(|(k, (obs, model))| {
                     let sigma = sigma_of(&obs.output, &obs.sigma);
-                    let residuals = weighted_residuals(obs, model, sigma, prediction.sigmas.get(k).map_or(&[][..], |s| s.as_slice()));
+                    let sample_sigmas = prediction.sigmas.get(k).map_or(&[][..], |s| s.as_slice());
+                    let residuals = weighted_residuals(obs, model, sigma, sample_sigmas);
                     ObservableFit {
                         output: obs.output.clone(),
                         column: obs.column.clone(),
                         unit: output_unit(problem, &obs.output),
                         sigma,
                         sigma_estimated: matches!(obs.sigma, Sigma::Estimate),
+                        sigma_output: sample_sigma(problem, &obs.sigma, sample_sigmas),
                         times: exp.times.clone(),
                         data: obs.values.clone(),
                         model: model.clone(),
@@ -415,6 +417,16 @@ fn constraint_lhs(problem: &Problem, c: &crate::estimate::ConstraintValue, estim
             coeff * value
         })
         .sum()
+}
+
+/// The noise output of an observable whose sigma is one, with its range over the samples.
+fn sample_sigma(problem: &Problem, sigma: &Sigma, sample_sigmas: &[f64]) -> Option<SampleSigma> {
+    let Sigma::Output(index) = sigma else { return None };
+    let info = &problem.info;
+    let output = info.states.iter().chain(&info.outputs).nth(*index).map(|q| q.name.clone())?;
+    let finite = sample_sigmas.iter().copied().filter(|s| s.is_finite());
+    let (min, max) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| (lo.min(s), hi.max(s)));
+    Some(SampleSigma { output, min, max })
 }
 
 fn output_unit(problem: &Problem, output: &str) -> String {
