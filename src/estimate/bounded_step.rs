@@ -6,7 +6,8 @@
 //!                                              c_k(theta) + grad c_k(theta) . d >= 0,
 //!
 //! with c_k(theta) = a_k . p(theta) - b_k the linear inequalities a_k . p >= b_k of natural units,
-//! exact in theta for lin parameters and linearised for log parameters. In clarabel's form
+//! exact in theta for lin parameters and linearised for log parameters; a log parameter's step is
+//! also limited to one decade either way (`LOG_STEP_LIMIT`). In clarabel's form
 //! (min x'Px/2 + q'x s.t. A x + s = b, s >= 0) P = J'J + lambda D^2 and q = J'r (half the
 //! objective, same minimiser).
 //!
@@ -44,6 +45,14 @@ pub struct FeasibleSet {
     coefficients: Vec<DVector<f64>>,
     bounds: Vec<f64>,
 }
+
+/// The most a log10 parameter moves in one step, in decades. The linearisation of 10^theta is
+/// already off by a factor 3 one decade away (10 against 1 + ln 10), so a longer step is a
+/// guess; and a parameter the residuals hardly see (a tiny Jacobian column, hence a tiny
+/// scaling D) would otherwise cross its whole box (ten decades for a PEtab rate) in one step
+/// into a region where the model saturates and its sensitivities vanish, from which the start
+/// never returns (measured in `levenberg_marquardt`'s documentation).
+const LOG_STEP_LIMIT: f64 = 1.0;
 
 /// A constraint counts as violated when below -VIOLATION_TOLERANCE times its magnitude
 /// (max(1, |b|, sum |a_j p_j|)): rounding of the sum is a few ulps of that magnitude, far inside
@@ -132,6 +141,18 @@ impl FeasibleSet {
         })
     }
 
+    /// The box of the step d from theta: the bounds, and for a log parameter at most
+    /// `LOG_STEP_LIMIT` decades either way.
+    fn step_box(&self, theta: &DVector<f64>) -> (DVector<f64>, DVector<f64>) {
+        let limit = |k: usize| match self.scales[k] {
+            Scale::Log10 => LOG_STEP_LIMIT,
+            Scale::Lin => f64::INFINITY,
+        };
+        let lo = DVector::from_fn(self.dim(), |k, _| (self.lower[k] - theta[k]).max(-limit(k)));
+        let hi = DVector::from_fn(self.dim(), |k, _| (self.upper[k] - theta[k]).min(limit(k)));
+        (lo, hi)
+    }
+
     /// The LM step from a feasible theta for the (already weighted) Jacobian `j`, residuals `r`,
     /// scaling `d_scale` (Moré's D) and damping `lambda`; returns the new, feasible iterate.
     pub fn step(
@@ -155,8 +176,7 @@ impl FeasibleSet {
             })?
             .solve(&(-&g));
         let (c, gc) = self.linearisation(theta);
-        let lo = &self.lower - theta;
-        let hi = &self.upper - theta;
+        let (lo, hi) = self.step_box(theta);
         let inside = free
             .iter()
             .enumerate()
@@ -470,6 +490,24 @@ mod tests {
             vec![scale1, Scale::Lin],
             &[c],
         )
+    }
+
+    /// r = 100 theta_k - 400 for two parameters, one log10 and one lin, from theta = 0 in
+    /// [-5, 5]: the Gauss-Newton step (lambda ~ 0) is +4 for both; the log parameter stops one
+    /// decade on, the lin one goes all the way.
+    #[test]
+    fn a_log_parameter_moves_at_most_one_decade_a_step() {
+        let f = FeasibleSet::new(
+            DVector::from_element(2, -5.0),
+            DVector::from_element(2, 5.0),
+            vec![Scale::Log10, Scale::Lin],
+            &[],
+        );
+        let theta = DVector::zeros(2);
+        let j = DMatrix::from_diagonal_element(2, 2, 100.0);
+        let r = DVector::from_element(2, -400.0);
+        let next = f.step(&theta, &j, &r, &DVector::from_element(2, 100.0), 1e-12).unwrap();
+        assert!((next[0] - 1.0).abs() < 1e-9 && (next[1] - 4.0).abs() < 1e-6, "{next}");
     }
 
     /// (3, 1) projected onto p2 >= p1 in lin: (2, 2). In log10 p1 the nearest point in the

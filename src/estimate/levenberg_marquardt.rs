@@ -6,9 +6,22 @@
 //!     min |J~ d + r~|^2 + lambda |D d|^2   subject to the bounds and the linearised constraints,
 //!
 //! where J~, r~ are the rows sqrt(w_i/2) J_i, sqrt(w_i/2) r_i with the IRLS weights w_i of the loss
-//! (w = 2 for l2, so J~ = J, r~ = r), and D = diag of the running maximum of J's column norms
-//! (Moré 1978, eq. 6.3; a zero column gets 1). The columns of the loss-free J set D: the IRLS
-//! weights of l1 (up to 1e6) would otherwise inflate D for good and freeze a parameter.
+//! (w = 2 for l2, so J~ = J, r~ = r), and D = diag of J's column norms at the current iterate
+//! (Moré 1978, sec. 6, which also allows this choice; a zero column keeps its last value, 1 at
+//! the start), and a log parameter moves at most one decade a step (`bounded_step`). The columns
+//! of the loss-free J set D: the IRLS weights of l1 (up to 1e6) would otherwise inflate D and
+//! freeze a parameter.
+//!
+//! Why not Moré's running maximum of the column norms: a column's norm can fall by orders of
+//! magnitude during a run, and D then stays at its largest value and damps that parameter for
+//! good. A noise level estimated with the model (a PEtab sigma) is the case: its column is
+//! proportional to the residuals, which fall by 1e5 from a far start to the fit, and with the
+//! running maximum the sigma then crawled by a thousandth of a decade an iteration. Measured on
+//! Boehm_JProteomeRes2014 (20 starts, seed 1, one thread): with the running maximum and no step
+//! limit 5 starts ended above 5e5 in -ln L (stalled with a sigma 1e-4 of its fit, or at the
+//! damping limit after an insensitive rate crossed its box), 2218 iterations, 9.9 s of CPU;
+//! with current norms and the one-decade limit none above 250, 905 iterations, 3.5 s. With
+//! 40 starts: 3 reached the best, none stalled, 2051 iterations.
 //!
 //! The damping follows the gain ratio rho = (F(theta) - F(theta + d)) / (L(0) - L(d)), L the
 //! quadratic model (Madsen, Nielsen & Tingleff 2004, sec. 3.2, after Nielsen 1999): rho > 0 accepts
@@ -176,10 +189,13 @@ impl LevenbergMarquardt {
         )
     }
 
-    /// Running maximum of J's column norms (Moré's D).
+    /// J's column norms at the new iterate (Moré's D, not his running maximum: see the module
+    /// documentation); a zero column keeps its last value.
     fn update_scaling(&mut self, j: &DMatrix<f64>) {
         for (k, col) in j.column_iter().enumerate() {
-            self.d_scale[k] = self.d_scale[k].max(col.norm());
+            if col.norm() > 0.0 {
+                self.d_scale[k] = col.norm();
+            }
         }
     }
 

@@ -794,10 +794,10 @@ mod tests {
             "twin shift {twin_shift}, SE {se_k}, warm - plain {}",
             warm.best.p[1] - plain.best.p[1]
         );
-        assert_eq!(warm.best.objective, {
-            let r = model.full.evaluate(&warm.best.p, false).unwrap().residuals;
-            r.norm_squared()
-        });
+        // The reported objective is the full model's at the estimate: the same 11 squares,
+        // summed in another order, so equal to rounding (a few ulps).
+        let full_objective = model.full.evaluate(&warm.best.p, false).unwrap().residuals.norm_squared();
+        assert!((warm.best.objective - full_objective).abs() <= 1e-14 * full_objective, "{} vs {full_objective}", warm.best.objective);
 
         // The warm-up did the travelling; the full model took fewer iterations than alone.
         let w = warm.warm_up_counters;
