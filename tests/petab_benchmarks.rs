@@ -108,3 +108,30 @@ fn more_of_the_collection_matches_amicis_references() {
         assert!((llh - reference).abs() <= 1e-3 + 1e-3 * reference.abs(), "{name}: llh {llh} vs AMICI's {reference}");
     }
 }
+
+/// The 20-start fit of Boehm_JProteomeRes2014 (seed 1, one thread, its YAML's rtol 1e-8): every
+/// start ends near a minimum, none stalls far off (the drawn starts begin up to 1e13 above the
+/// optimum in -ln L; before the LM scaled by current column norms and limited a log parameter's
+/// step to a decade, five ended between 5e5 and 8e10), and at least one drawn start besides the
+/// nominal one (start 0) reaches the collection's best within 0.01. The worst local minimum the
+/// starts find is 249.7 (k_phos so small that the outputs barely move and the sigmas absorb the
+/// data); 1000 is far above it and far below a stalled start.
+#[test]
+fn boehms_multistart_fit_has_no_stalled_start() {
+    let yaml = Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/petab/Boehm_JProteomeRes2014/Boehm_JProteomeRes2014.yaml");
+    let out = std::env::temp_dir().join(format!("ident-boehm-fit-{}", std::process::id()));
+    let run = Command::new(env!("CARGO_BIN_EXE_ident"))
+        .args(["fit", yaml.to_str().unwrap(), "--starts", "20", "--seed", "1", "--quiet", "--out", out.to_str().unwrap()])
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let json: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).unwrap()).unwrap();
+    let finals: Vec<f64> = json["multistart"]["final_values"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    let best = -REFERENCES[0].1;
+    assert_eq!(finals.len(), 20);
+    assert!(finals.iter().all(|&v| v < 1000.0), "{finals:?}");
+    assert!((finals[0] - best).abs() <= 0.01, "{finals:?}");
+    assert!(finals[1..].iter().any(|&v| v <= best + 0.01), "{finals:?}");
+    std::fs::remove_dir_all(&out).ok();
+}

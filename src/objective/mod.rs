@@ -292,6 +292,7 @@ impl Layout {
             rtol: options.rtol,
             atol: options.atol,
             t0: exp.t0,
+            max_steps: options.max_steps,
             ..Default::default()
         };
         let steady = ode::steady_state::steady_state(exp.model.as_ref(), &p_pre, &x_pre, pre_seeds.as_ref(), &steady_options)?;
@@ -455,6 +456,13 @@ impl<'a> ProblemResiduals<'a> {
             warm_up: None,
             squares: likelihood::SquaresForm::new(problem, &slots(problem)),
         }
+    }
+
+    /// Gives up an integration (and the steady state of a pre-equilibration) after `steps`
+    /// steps, a failed evaluation. Call before `with_warm_up`: the twin copies it.
+    pub fn with_max_steps(mut self, steps: usize) -> Self {
+        self.options.max_steps = steps;
+        self
     }
 
     /// Offers the estimator the objective's gradient by the adjoint (one backward sweep per
