@@ -29,13 +29,14 @@ venv's bin/, which must be on PATH). Then, from the project root, after cargo bu
     PATH=$VENV/bin:$PATH python benches/petab_amici.py [--repeat 5] [--starts 20]
         [--problems Boehm_JProteomeRes2014 ...] [--no-fit | --fit PROBLEM ...] [--build DIR]
 
-It prints one Markdown table per measure (the tables of benches/README.md, section 10).
+It prints one Markdown table per measure (the tables of benches/README.md, section 11).
 """
 
 import argparse
 import json
 import logging
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -93,17 +94,25 @@ def ident_side(name, repeat, starts, fit, env):
     if fit:
         with tempfile.TemporaryDirectory() as d:
             one = dict(env, RAYON_NUM_THREADS="1")
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             start = time.perf_counter()
             run = subprocess.run(
                 [str(IDENT), "fit", str(yaml_of(name)), "--starts", str(starts), "--seed", "1", "--out", d, "--quiet"],
                 capture_output=True, text=True, env=one,
             )
             wall = time.perf_counter() - start
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
             if run.returncode != 0:
                 raise RuntimeError(f"ident fit {name}: {run.stderr.strip()}")
             f = json.load(open(Path(d) / "fit.json"))
-        finals = [v for v in f["multistart"]["final_values"] if v is not None]
-        out.update(fit_s=wall, fit_best=min(finals), fit_finals=finals)
+        values = f["multistart"]["final_values"]
+        finals = [v for v in values if v is not None]
+        # Start 0 is the parameter table's nominal point, the collection's best fit; the others
+        # are drawn like pyPESTO's, so they are what compares with its starts.
+        drawn = [v for v in values[1:] if v is not None]
+        out.update(fit_s=wall, fit_cpu_s=cpu, fit_best=min(finals), fit_finals=finals, fit_drawn=drawn,
+                   fit_failed=len(values) - len(finals), lm_iterations=f["counters"]["lm_iterations"])
     return out
 
 
@@ -165,13 +174,16 @@ def amici_side(name, repeat, starts, fit, build):
         objective.amici_solver.set_absolute_tolerance(ATOL)
         pproblem = importer.create_problem(objective)
         optimizer = pypesto.optimize.FidesOptimizer(verbose=logging.ERROR)
+        cpu_start = time.process_time()
         start = time.perf_counter()
         result = pypesto.optimize.minimize(
             pproblem, optimizer, n_starts=starts, engine=pypesto.engine.SingleCoreEngine(), progress_bar=False
         )
         out["fit_s"] = time.perf_counter() - start
+        out["fit_cpu_s"] = time.process_time() - cpu_start
         finals = [float(r.fval) for r in result.optimize_result.list if np.isfinite(r.fval)]
-        out.update(fit_best=min(finals), fit_finals=finals)
+        out.update(fit_best=min(finals), fit_finals=finals, fit_failed=starts - len(finals),
+                   gradients=sum(int(getattr(r, "n_grad", 0) or 0) for r in result.optimize_result.list))
     return out
 
 
@@ -223,17 +235,20 @@ def main():
         rows.append([name, "gradient, adjoint", ms(i["adjoint_s"]), ms(a["petab_adjoint_s"]), ms(a["raw_adjoint_s"])])
     print(table(["problem", "what", "ident", "AMICI simulate_petab", "AMICI raw solver"], rows))
     if any("fit_s" in i for i, _ in results.values()):
-        print(f"\n{args.starts}-start fit, one core: best -ln L, starts within 0.1 of -(reference llh), wall time\n")
+        print(f"\n{args.starts}-start fit, one core: best -ln L, starts within 0.1 of -(reference llh) (ident: all, and"
+              " of the drawn starts 1.., start 0 being the nominal point), failed starts, CPU and wall time\n")
         rows = []
         for name, (i, a) in results.items():
             if "fit_s" not in i:
                 continue
             best = -REFERENCE_LLH[name]
             hits = lambda finals: sum(1 for v in finals if v <= best + 0.1)
-            rows.append([name, f"{best:.4f}", f"{i['fit_best']:.4f}", hits(i["fit_finals"]), f"{i['fit_s']:.2f}",
-                         f"{a['fit_best']:.4f}", hits(a["fit_finals"]), f"{a['fit_s']:.2f}"])
-        print(table(["problem", "-ln L at nominal", "ident best", "ident hits", "ident wall (s)", "pyPESTO+fides best",
-                     "pyPESTO hits", "pyPESTO wall (s)"], rows))
+            rows.append([name, f"{best:.4f}", f"{i['fit_best']:.4f}", f"{hits(i['fit_finals'])} ({hits(i['fit_drawn'])})",
+                         i["fit_failed"], f"{i['fit_cpu_s']:.2f}", f"{i['fit_s']:.2f}",
+                         f"{a['fit_best']:.4f}", hits(a["fit_finals"]), a["fit_failed"], f"{a['fit_cpu_s']:.2f}", f"{a['fit_s']:.2f}"])
+        print(table(["problem", "-ln L at nominal", "ident best", "ident hits (drawn)", "ident failed", "ident CPU (s)",
+                     "ident wall (s)", "pyPESTO+fides best", "pyPESTO hits", "pyPESTO failed", "pyPESTO CPU (s)",
+                     "pyPESTO wall (s)"], rows))
 
 
 if __name__ == "__main__":
