@@ -387,8 +387,8 @@ fn residual_model<'p>(
 /// takes at most a few thousand (Brannmark_JBC2010's eight pre-equilibrated experiments about
 /// 600 each, Elowitz_Nature2000's oscillator 200 to 900); far from the fit a start can meet
 /// parameters where the model is so stiff or fast that one integration takes millions, and
-/// that start then held a whole fit for half an hour. Over the limit the evaluation fails: a
-/// rejected step, or the start's failure when it is its first.
+/// that start then held a whole fit for more than ten minutes. Over the limit the evaluation
+/// fails: a rejected step, or the start's failure when it is its first.
 const FIT_MAX_STEPS: usize = 50_000;
 
 /// The problem's residuals as the estimator sees them, with each experiment's integrator: the

@@ -7,8 +7,9 @@
 //!
 //! where J~, r~ are the rows sqrt(w_i/2) J_i, sqrt(w_i/2) r_i with the IRLS weights w_i of the loss
 //! (w = 2 for l2, so J~ = J, r~ = r), and D = diag of J's column norms at the current iterate
-//! (Moré 1978, sec. 6, which also allows this choice; a zero column keeps its last value, 1 at
-//! the start), and a log parameter moves at most one decade a step (`bounded_step`). The columns
+//! (Moré 1978, eq. 6.3, takes their running maximum instead: see below; a zero column keeps its
+//! last value, 1 at the start), and a log parameter moves at most one decade a step
+//! (`bounded_step`). The columns
 //! of the loss-free J set D: the IRLS weights of l1 (up to 1e6) would otherwise inflate D and
 //! freeze a parameter.
 //!
