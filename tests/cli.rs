@@ -939,3 +939,60 @@ fn bootstrap_rejects_too_few_runs_as_usage() {
     let problem = repo().join("problems/ex4.toml");
     assert_usage_error(&ident(&scratch.0, &["bootstrap", problem.to_str().expect("utf-8"), "--runs", "1"]));
 }
+
+/// `simulate --work`: the observables, their sensitivities and the integrator's counters as
+/// JSON. rc_circuit's closed form Vc = V0 (1 - exp(-t/(R C))) gives both the values and
+/// dVc/dR = -V0 t/(R^2 C) exp(-t/(R C)); rtol 1e-9 relative to V0 = 1 with 10x for the global
+/// error of this contracting problem (as `assert_rc_closed_form`), the same on the derivative
+/// relative to its peak V0/(e R).
+#[test]
+fn simulate_work_reports_observables_sensitivities_and_counters() {
+    let scratch = Scratch::new("work");
+    scratch.write("charge.csv", CHARGE_CSV);
+    let problem = format!("{BASE}\n[solver]\nintegrator = \"esdirk5\"\nrtol = 1e-9\natol = 1e-12\n");
+    scratch.write("p.toml", &problem);
+    let run = ident(&scratch.0, &["simulate", "p.toml", "--work", "--sensitivities", "--repeat", "3"]);
+    assert_success(&run);
+    let report: Value = serde_json::from_str(&run.stdout).expect("one JSON object");
+    assert_eq!(report["parameters"], serde_json::json!(["R"]));
+    assert_eq!(report["runs"], 3);
+    let exp = &report["experiments"][0];
+    assert_eq!(exp["method"], "esdirk5");
+    let times: Vec<f64> = serde_json::from_value(exp["times"].clone()).unwrap();
+    assert_eq!(times, [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0], "the data's sample times");
+    let obs = &exp["observables"][0];
+    assert_eq!(obs["name"], "Vc");
+    let values: Vec<f64> = serde_json::from_value(obs["values"].clone()).unwrap();
+    let dr: Vec<Vec<f64>> = serde_json::from_value(obs["sensitivities"].clone()).unwrap();
+    let (r, c) = (500.0, 1e-3);
+    let peak = 1.0 / (std::f64::consts::E * r);
+    for (k, &t) in times.iter().enumerate() {
+        let decay = (-t / (r * c)).exp();
+        assert!((values[k] - (1.0 - decay)).abs() <= 1e-8, "t = {t}: Vc {} vs {}", values[k], 1.0 - decay);
+        let exact = -t / (r * r * c) * decay;
+        assert!((dr[0][k] - exact).abs() <= 1e-8 * peak, "t = {t}: dVc/dR {} vs {exact}", dr[0][k]);
+    }
+    let stats = &report["stats"];
+    assert!(stats["steps"].as_u64().unwrap() > 0 && stats["factorizations"].as_u64().unwrap() > 0, "{stats}");
+    // The sensitivities come through Jacobian-vector products, one per direction and point.
+    assert!(stats["jvp_evals"].as_u64().unwrap() > 0, "{stats}");
+    assert!(report["wall_s"].as_f64().unwrap() > 0.0 && report["cpu_s"].as_f64().unwrap() >= 0.0, "{report}");
+
+    // Without --sensitivities, no derivatives and no products.
+    let run = ident(&scratch.0, &["simulate", "p.toml", "--work"]);
+    assert_success(&run);
+    let plain: Value = serde_json::from_str(&run.stdout).unwrap();
+    assert!(plain["experiments"][0]["observables"][0].get("sensitivities").is_none());
+    assert_eq!(plain["stats"]["jvp_evals"], 0);
+    // Its error control sees the states alone, so its steps differ: both within the closed form's bound.
+    let plain_values: Vec<f64> = serde_json::from_value(plain["experiments"][0]["observables"][0]["values"].clone()).unwrap();
+    for (k, &t) in times.iter().enumerate() {
+        assert!((plain_values[k] - (1.0 - (-t / (r * c)).exp())).abs() <= 1e-8, "t = {t}: Vc {}", plain_values[k]);
+    }
+
+    // The modifiers need --work; --work excludes the CSV outputs.
+    assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--sensitivities"]));
+    assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--repeat", "2"]));
+    assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--work", "--noise"]));
+    assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--work", "--repeat", "0"]));
+}

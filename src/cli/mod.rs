@@ -12,6 +12,7 @@ mod profile;
 mod simulate;
 mod slurm;
 mod stiffness;
+mod work;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;

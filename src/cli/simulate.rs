@@ -1,4 +1,5 @@
 //! `ident simulate P.toml [--set NAME=VALUE ...] [--noise] [--noise-seed S] [--out FILE.csv]`
+//! `ident simulate P.toml --work [--sensitivities] [--repeat N]`
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -32,6 +33,17 @@ pub struct Args {
     /// PEtab problems: print {"llh", "chi2", "nllh", "log_prior"} on standard output
     #[arg(long)]
     json: bool,
+    /// Print a JSON object instead: each experiment's observables at its sample times, as the fit
+    /// computes them, with the integrator, its work counters and the wall and CPU time of the solve
+    #[arg(long, conflicts_with_all = ["noise", "out", "json"])]
+    work: bool,
+    /// With --work: the observables' derivatives by each estimated parameter (forward sensitivities)
+    #[arg(long, requires = "work")]
+    sensitivities: bool,
+    /// With --work: time the solve as the median of N runs
+    #[arg(long, value_name = "N", default_value_t = 1, requires = "work",
+          value_parser = clap::value_parser!(u64).range(1..=1000))]
+    repeat: u64,
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
@@ -42,6 +54,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
     }
     let layout = Layout::new(&problem);
     let theta: Vec<f64> = problem.estimated().iter().map(|p| p.initial).collect();
+    if args.work {
+        let report = super::work::report(&problem, &theta, args.sensitivities, args.repeat as usize)
+            .map_err(|e| e.context(super::shown(&args.problem)))?;
+        println!("{}", serde_json::to_string(&report)?);
+        return Ok(ExitCode::SUCCESS);
+    }
     let options = objective::solver_options(&problem);
     if problem.petab.is_some() {
         if args.noise {
