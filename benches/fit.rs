@@ -148,7 +148,8 @@ fn bench() -> Result<(), String> {
         .iter()
         .map(|o| match o.sigma {
             Sigma::Fixed(s) => s,
-            Sigma::Estimate => f64::NAN,
+            // Not a fixed number: the starts file has no sigma to give.
+            Sigma::Estimate | Sigma::Output(_) => f64::NAN,
         })
         .collect();
     let json = serde_json::json!({
