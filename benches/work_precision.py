@@ -455,7 +455,10 @@ for e in edatas:
     values = [sun.unscale_parameter(v, sc) for v, sc in zip(e.free_parameters, scales)]
     e.pscale = sun.parameter_scaling_from_int_vector([int(sun.ParameterScaling_none)] * len(ids))
     e.free_parameters = values
-wanted = [i for i, name in enumerate(ids) if name in req["parameters"]]
+# Each condition maps the model's parameters (the SBML's, and AMICI's placeholders for observable
+# and noise parameters such as observableParameter1_X) to PEtab parameters or numbers: a PEtab
+# parameter's sensitivity is the sum over the model parameters it is mapped to.
+targets = [[m.map_sim_var.get(name) for name in ids] for m in mapping]
 out = {"parameter_ids": ids, "observable_ids": list(model.get_observable_ids()), "points": []}
 for rtol, atol, sens in req["points"]:
     solver.set_relative_tolerance(rtol)
@@ -463,8 +466,9 @@ for rtol, atol, sens in req["points"]:
     solver.set_max_steps(10**7)
     solver.set_sensitivity_order(sun.SensitivityOrder_first if sens else sun.SensitivityOrder_none)
     solver.set_sensitivity_method(sun.SensitivityMethod_forward if sens else sun.SensitivityMethod_none)
-    for e in edatas:
-        e.plist = wanted if sens else list(range(len(ids)))
+    wanted = [[i for i, t in enumerate(tg) if isinstance(t, str) and t in req["parameters"]] for tg in targets]
+    for e, w in zip(edatas, wanted):
+        e.plist = w if sens else list(range(len(ids)))
     walls, cpus = [], []
     while len(walls) < req["repeat"]:
         w, c = time.perf_counter(), time.process_time()
@@ -478,10 +482,10 @@ for rtol, atol, sens in req["points"]:
     for key in ("steps", "f", "rejected"):
         point[key] = 0
     point["jac"] = point["lu"] = None  # AMICI's ReturnData does not count them
-    for e, r in zip(edatas, rdatas):
-        point["conditions"].append({"t": np.asarray(r.ts).tolist(), "y": np.asarray(r.y).tolist(),
+    for e, r, w, tg in zip(edatas, rdatas, wanted, targets):
+        point["conditions"].append({"id": e.id, "t": np.asarray(r.ts).tolist(), "y": np.asarray(r.y).tolist(),
                                     "sy": np.asarray(r.sy).tolist() if sens else None,
-                                    "plist": [ids[i] for i in wanted] if sens else []})
+                                    "plist": [tg[i] for i in w] if sens else []})
         # The counters are running totals at each output time: the last one is the solve's.
         for key, name in (("steps", "numsteps"), ("f", "num_rhs_evals"), ("rejected", "num_err_test_fails")):
             v = np.asarray(getattr(r, name))
@@ -650,14 +654,24 @@ def amici_runner(case, args, parameters, refs):
             raise RuntimeError("AMICI worker: " + (proc.stderr.strip().splitlines() or ["?"])[-1])
         out = json.loads(proc.stdout.strip().splitlines()[-1])
         point = out["points"][0]
-        # ident's experiments are the simulation conditions in the measurement table's order of
-        # first appearance, as AMICI's ExpData; match them in order and the samples by time.
+        # ident names an experiment by its simulation condition, "PREEQ+COND" when it is
+        # pre-equilibrated; AMICI's ExpData ids are "COND" or "COND+PREEQ", in their own order.
         y, s = [], []
-        conds = point["conditions"]
-        if len(conds) != len(experiments):
-            raise RuntimeError(f"AMICI has {len(conds)} conditions, ident {len(experiments)} experiments")
+        by_id = {c["id"]: c for c in point["conditions"]}
+        if len(by_id) != len(experiments):
+            raise RuntimeError(f"AMICI has {len(by_id)} conditions, ident {len(experiments)} experiments")
         keep = set()
-        for (exp_name, n_obs), cond, ts in zip(experiments, conds, times):
+
+        def condition(name):
+            if name in by_id:
+                return by_id[name]
+            swapped = "+".join(reversed(name.split("+")))
+            if swapped in by_id:
+                return by_id[swapped]
+            raise RuntimeError(f"no AMICI condition for ident's experiment {name}")
+
+        for (exp_name, n_obs), ts in zip(experiments, times):
+            cond = condition(exp_name)
             at = [int(np.argmin(np.abs(np.asarray(cond["t"]) - t))) for t in ts]
             offset = sum(n for _, n in experiments[: experiments.index((exp_name, n_obs))])
             for o in range(n_obs):
@@ -667,12 +681,9 @@ def amici_runner(case, args, parameters, refs):
                 if sens:
                     rows = []
                     for j, pname in enumerate(parameters):
-                        if pname in cond["plist"]:
-                            q = cond["plist"].index(pname)
-                            rows.append([cond["sy"][k][q][col] for k in at])
-                            keep.add(j)
-                        else:
-                            rows.append([0.0] * len(at))
+                        qs = [q for q, name in enumerate(cond["plist"]) if name == pname]
+                        rows.append([sum(cond["sy"][k][q][col] for q in qs) for k in at])
+                        keep.add(j)
                     s.append(np.array(rows))
         point.update(y=y, s=s, keep=keep)
         if any(st != 0 for st in point["status"]):
@@ -748,7 +759,7 @@ def summary(results):
     return "\n".join(lines)
 
 
-def comparison(results):
+def comparison(results, key="wall_s"):
     lines = ["| problem | mode | " + " | ".join(f"{e:.0e}" for e in ERROR_LEVELS) + " |",
              "| --- | --- | " + " | ".join("---:" for _ in ERROR_LEVELS) + " |"]
     for r in results:
@@ -757,7 +768,7 @@ def comparison(results):
             cv = r["curves"].get(f"{mode}|CVODES", [])
             cells = []
             for level in ERROR_LEVELS:
-                a, c = work_needed(auto, level), work_needed(cv, level)
+                a, c = work_needed(auto, level, key), work_needed(cv, level, key)
                 if a is None and c is None:
                     cells.append("-")
                 elif a is None:
@@ -801,8 +812,9 @@ def main():
             Path(args.json).parent.mkdir(parents=True, exist_ok=True)
             Path(args.json).write_text(json.dumps(results, indent=1, default=float))
             log(f"   {key}: {r['seconds']:.0f} s, load average after {r['load_after']}")
-    log("\nWall time (ms) ident auto / CVODES to reach each error level (log-log interpolation):\n")
-    log(comparison(results))
+    for key, what in (("wall_s", "Wall"), ("cpu_s", "CPU")):
+        log(f"\n{what} time (ms) ident auto / CVODES to reach each error level (log-log interpolation):\n")
+        log(comparison(results, key))
     log("\nAll points:\n")
     log(summary(results))
     Path(args.json).with_suffix(".md").write_text("\n".join(log_lines) + "\n")
