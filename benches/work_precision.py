@@ -710,10 +710,11 @@ def plot(result, folder):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 2, figsize=(11, 8.5))
+    fig, axes = plt.subplots(2, 3, figsize=(15, 8.5))
     floor = {m: result["reference_check"][m] for m in ("plain", "sens")}
     for row, mode in enumerate(("plain", "sens")):
-        for col, (key, label) in enumerate((("wall_s", "wall time of the solve (s)"), ("work", "f evaluations + Jacobians"))):
+        for col, (key, label) in enumerate((("wall_s", "wall time of the solve (s)"), ("cpu_s", "CPU time of the solve (s)"),
+                                            ("work", "f evaluations + Jacobians"))):
             ax = axes[row][col]
             for curve, points in result["curves"].items():
                 m, name = curve.split("|")
@@ -789,7 +790,12 @@ def main():
     parser.add_argument("--out", default=str(ROOT / "benches/work_precision"))
     parser.add_argument("--json", default=str(ROOT / "target/bench/work_precision.json"))
     parser.add_argument("--rtols", default=",".join(f"{r:g}" for r in RTOLS), help="the tolerances of the curves")
+    parser.add_argument("--replot", action="store_true", help="only redraw the plots from --json")
     args = parser.parse_args()
+    if args.replot:
+        for r in json.loads(Path(args.json).read_text()):
+            plot(r, Path(args.out))
+        return
     RTOLS[:] = [float(r) for r in args.rtols.split(",")]
     import casadi as ca
 
