@@ -995,4 +995,10 @@ fn simulate_work_reports_observables_sensitivities_and_counters() {
     assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--repeat", "2"]));
     assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--work", "--noise"]));
     assert_usage_error(&ident(&scratch.0, &["simulate", "p.toml", "--work", "--repeat", "0"]));
+
+    // Nothing estimated: one line naming the file and what is missing.
+    let fixed = problem.replace("[[parameters]]\nname = \"R\"\ninitial = 500.0\nlower = 10.0\nupper = 1e4\nscale = \"log\"\n", "");
+    assert_ne!(fixed, problem);
+    scratch.write("fixed.toml", &fixed);
+    assert_failure(&ident(&scratch.0, &["simulate", "fixed.toml", "--work"]), &["fixed.toml", "estimated parameter"]);
 }

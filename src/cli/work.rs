@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use anyhow::{anyhow, Result};
+use anyhow::{anyhow, bail, Result};
 use serde_json::json;
 
 use crate::objective::{Differentiation, Prediction};
@@ -15,6 +15,9 @@ use crate::problem::Problem;
 /// observables (with `sensitivities`, their derivatives by each estimated parameter, natural
 /// units), the integrator's counters of one run and the median wall and CPU time of a run.
 pub fn report(problem: &Problem, theta: &[f64], sensitivities: bool, repeat: usize) -> Result<serde_json::Value> {
+    if problem.estimated().is_empty() {
+        bail!("--work reports the solve a fit makes: the problem needs at least one estimated parameter");
+    }
     let clock = Instant::now();
     let (model, methods, _) = crate::fit::residuals(problem, Differentiation::Forward).map_err(anyhow::Error::new)?;
     // The stiffness analysis behind "auto" (and the problem's compilation into residuals).
