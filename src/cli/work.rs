@@ -7,6 +7,7 @@ use std::time::Instant;
 use anyhow::{anyhow, bail, Result};
 use serde_json::json;
 
+use crate::gradcheck::median;
 use crate::objective::{Differentiation, Prediction};
 use crate::problem::Problem;
 
@@ -70,16 +71,10 @@ pub fn report(problem: &Problem, theta: &[f64], sensitivities: bool, repeat: usi
             "newton_iterations": per_run(total.newton_iterations),
         },
         "runs": runs,
-        "wall_s": median(&mut walls),
-        "cpu_s": median(&mut cpus),
+        "wall_s": median(walls),
+        "cpu_s": median(cpus),
         "setup_s": setup_s,
     }))
-}
-
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
 }
 
 /// CPU time of the whole process (all threads), seconds.
