@@ -43,6 +43,10 @@ Run from the repository root (after `cargo build --release`):
     /work/venv-wp/bin/python benches/work_precision.py [--problems nozzle20,ex4,...]
         [--ident target/release/ident] [--amici-python /work/venv-amici/bin/python]
         [--out benches/work_precision] [--json target/bench/work_precision.json]
+        [--rtols 1e-4,1e-6,...] [--replot]
+
+The run prints every point as it goes, then the tables (also written beside the JSON as
+work_precision.md); --replot redraws the SVGs from an earlier run's JSON.
 
 Needs numpy, scipy, matplotlib and casadi 3.8 (`pip install numpy scipy matplotlib
 "casadi==3.8.*"`); the PEtab rows need AMICI 1.0.1 and petab in --amici-python's environment
