@@ -160,9 +160,11 @@ fn michaelis_menten_from_far_away_by_integration_then_newton() {
 }
 
 /// A <-> B (A' = -k1 A + k2 B, B' = -A'): J is singular, A + B = T is conserved, and
-/// A = T k2 / (k1 + k2), B = T k1 / (k1 + k2) depends on the start through T.
+/// A = T k2 / (k1 + k2), B = T k1 / (k1 + k2) depends on the start through T. The conserved
+/// combination is found from J and f_p, and the bordered Newton gives the steady state from the
+/// start, without integration.
 #[test]
-fn a_conserved_total_by_integration() {
+fn a_conserved_total_by_the_bordered_newton() {
     let scratch = Scratch::new("ss-conserved");
     let problem = model(&scratch, "{ A = 1.0, B = 0.5 }", "{ k1 = 0.7, k2 = 1.9 }", r#"{ A = "-k1*A + k2*B", B = "k1*A - k2*B" }"#);
     let model = problem.experiments[0].model.as_ref();
@@ -175,8 +177,67 @@ fn a_conserved_total_by_integration() {
         vec![k2 / sum, k1 / sum],
         vec![k2 / sum, k1 / sum],
     ];
-    let state = check(model, &[k1, k2], &[a0, b0], &want_x, &want_s, |r| matches!(r, Route::Integration { .. }));
-    assert!(state.stats.steps > 0, "{:?}", state.stats);
+    let state = check(model, &[k1, k2], &[a0, b0], &want_x, &want_s, |r| r == Route::ConservedTotals { horizon: 0.0, totals: 1 });
+    assert_eq!(state.stats.steps, 0, "{:?}", state.stats);
+    // W is A + B, normalised (either sign).
+    let w = &state.conserved[0];
+    assert!((w[0] - w[1]).abs() < 1e-14 && (w[0].abs() - 0.5f64.sqrt()).abs() < 1e-14, "{w:?}");
+}
+
+/// A cascade with two conserved totals and rates six decades apart, as in the receptor models of
+/// the benchmark collection: R <-> R* (total R_T) and S <-> S* (total S_T), the activation of S
+/// driven by R*: R' = -ka R + ki Rs, S' = -kf Rs S + kb Ss. Closed form: Rs = R_T ka / (ka + ki),
+/// Ss = S_T q / (1 + q) with q = kf Rs / kb. The sensitivities against central differences of
+/// the steady states (inside `check`), the closed form's state directly.
+#[test]
+fn two_conserved_totals_with_rates_decades_apart() {
+    let scratch = Scratch::new("ss-two-totals");
+    let problem = model(
+        &scratch,
+        "{ R = 1.0, Rs = 0.0, S = 2.0, Ss = 0.5 }",
+        "{ ka = 3e3, ki = 0.02, kf = 5e-3, kb = 1e-3 }",
+        r#"{ R = "-ka*R + ki*Rs", Rs = "ka*R - ki*Rs", S = "-kf*Rs*S + kb*Ss", Ss = "kf*Rs*S - kb*Ss" }"#,
+    );
+    let model = problem.experiments[0].model.as_ref();
+    let (ka, ki, kf, kb) = (3e3, 0.02, 5e-3, 1e-3);
+    let (rt, st) = (1.0, 2.5);
+    let rs = rt * ka / (ka + ki);
+    let q = kf * rs / kb;
+    let ss = st * q / (1.0 + q);
+    let want_x = [rt - rs, rs, st - ss, ss];
+    // d/dR_T (directions of R and Rs at the start), d/dS_T (S and Ss); the parameters'
+    // directions by the differences only.
+    let (drs, dss_drs) = (ka / (ka + ki), st * (kf / kb) / ((1.0 + q) * (1.0 + q)));
+    let d_rt = vec![1.0 - drs, drs, -dss_drs * drs, dss_drs * drs];
+    let d_st = vec![0.0, 0.0, 1.0 / (1.0 + q), q / (1.0 + q)];
+    let n = 4;
+    let options = SteadyStateOptions { rtol: 1e-10, atol: 1e-14, ..SteadyStateOptions::default() };
+    let state = solve(model, &[ka, ki, kf, kb], &[1.0, 0.0, 2.0, 0.5], &options);
+    assert!(matches!(state.route, Route::ConservedTotals { totals: 2, .. }), "route {:?}", state.route);
+    for i in 0..n {
+        close(state.x[i], want_x[i], 1e-9, 1e-6, &format!("x[{i}]"));
+        // Directions 4..8 are the start's states R, Rs, S, Ss.
+        close(state.sensitivities[4][i], d_rt[i], 1e-7, 1e-6, &format!("dR, state {i}"));
+        close(state.sensitivities[5][i], d_rt[i], 1e-7, 1e-6, &format!("dRs, state {i}"));
+        close(state.sensitivities[6][i], d_st[i], 1e-7, 1e-6, &format!("dS, state {i}"));
+        close(state.sensitivities[7][i], d_st[i], 1e-7, 1e-6, &format!("dSs, state {i}"));
+    }
+    check(model, &[ka, ki, kf, kb], &[1.0, 0.0, 2.0, 0.5], &want_x, &[], |r| matches!(r, Route::ConservedTotals { totals: 2, .. }));
+}
+
+/// x' = k (a - x), y' = -k (a - x) y / x conserves x y, a nonlinear quantity: J is singular at
+/// the steady state (x = a, y = x0 y0 / a), its left null vector (y, a) there is not one at the
+/// start, so no linear conservation is taken and the sensitivities come from the integration.
+#[test]
+fn a_nonlinear_conserved_quantity_goes_by_integration() {
+    let scratch = Scratch::new("ss-nonlinear");
+    let problem = model(&scratch, "{ x = 0.5, y = 2.0 }", "{ k = 1.5, a = 2.0 }", r#"{ x = "k*(a - x)", y = "-k*(a - x)*y/x" }"#);
+    let model = problem.experiments[0].model.as_ref();
+    let (a, x0, y0) = (2.0, 0.5, 2.0);
+    let want_x = [a, x0 * y0 / a];
+    let want_s = vec![vec![0.0, 0.0], vec![1.0, -x0 * y0 / (a * a)], vec![0.0, y0 / a], vec![0.0, x0 / a]];
+    let state = check(model, &[1.5, a], &[x0, y0], &want_x, &want_s, |r| matches!(r, Route::Integration { .. }));
+    assert!(state.stats.steps > 0 && state.conserved.is_empty(), "{:?}", state.stats);
 }
 
 /// A system without a steady state (x' = 1) is an error after the longest horizon, not a hang,

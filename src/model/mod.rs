@@ -248,6 +248,14 @@ pub trait Model: Send + Sync {
         Sparsity::Dense
     }
 
+    /// A number two models share only when their right-hand sides are the same function of
+    /// (t, x, p) (the same compiled equations and inputs), so that what one computes holds for
+    /// the other: experiments compiled one by one from the same model file then share a steady
+    /// state. None where that is not known.
+    fn rhs_fingerprint(&self) -> Option<u64> {
+        None
+    }
+
     /// The initial state x0(t0, p): the states' defaults for a model whose initial values are
     /// numbers (every built-in one); a model written with initial-value expressions (an SBML
     /// initial assignment, `[model.initial]`) computes them from the parameters.

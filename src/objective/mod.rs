@@ -281,6 +281,21 @@ impl Layout {
         options: &SolverOptions,
         sensitivities: bool,
     ) -> Result<Start, IntegrationError> {
+        self.start_sharing(exp, theta, options, sensitivities, &mut SteadyStates::default())
+    }
+
+    /// As [`Layout::start`], taking the steady state from `found` where an experiment before
+    /// this one reached it from the same start with the same equations, parameters and seeds
+    /// (experiments pre-equilibrated in one condition), and keeping it there otherwise. A
+    /// shared steady state adds no work to the `Start`.
+    pub fn start_sharing(
+        &self,
+        exp: &Experiment,
+        theta: &[f64],
+        options: &SolverOptions,
+        sensitivities: bool,
+        found: &mut SteadyStates,
+    ) -> Result<Start, IntegrationError> {
         let (p, mut x0) = self.apply(exp, theta);
         let mut seeds = sensitivities.then(|| self.seeds_at(exp, theta));
         let Some(pre) = &exp.preequilibration else {
@@ -294,7 +309,16 @@ impl Layout {
             t0: exp.t0,
             ..Default::default()
         };
-        let steady = ode::steady_state::steady_state(exp.model.as_ref(), &p_pre, &x_pre, pre_seeds.as_ref(), &steady_options)?;
+        let key = exp.model.rhs_fingerprint().map(|model| SteadyStateKey { model, t0: exp.t0, p: p_pre.clone(), x: x_pre.clone(), seeds: pre_seeds.clone() });
+        let (steady, stats) = match found.0.iter().find(|(k, _)| key.is_some() && k.as_ref() == key.as_ref()) {
+            Some((_, steady)) => (steady, Stats::default()),
+            None => {
+                let steady = ode::steady_state::steady_state(exp.model.as_ref(), &p_pre, &x_pre, pre_seeds.as_ref(), &steady_options)?;
+                let stats = steady.stats;
+                found.0.push((key, steady));
+                (&found.0.last().expect("just pushed").1, stats)
+            }
+        };
         // The simulation condition's own initial values win over the steady state.
         let mut own = vec![false; x0.len()];
         for (t, _) in &exp.mapping {
@@ -316,7 +340,7 @@ impl Layout {
                 }
             }
         }
-        Ok(Start { p, x0, seeds, stats: steady.stats })
+        Ok(Start { p, x0, seeds, stats })
     }
 
     /// The direction of one estimated parameter with target `target` in `exp`.
@@ -353,6 +377,22 @@ impl Layout {
         (s0, dp)
     }
 }
+
+/// What determines a steady state: the equations (`Model::rhs_fingerprint`), the parameters,
+/// the start, its time and the sensitivities' seeds (the tolerances are the evaluation's).
+#[derive(Debug, Clone, PartialEq)]
+struct SteadyStateKey {
+    model: u64,
+    t0: f64,
+    p: Vec<f64>,
+    x: Vec<f64>,
+    seeds: Option<SensitivitySeeds>,
+}
+
+/// The steady states one evaluation has found (see [`Layout::start_sharing`]); a model without
+/// a fingerprint keeps its own.
+#[derive(Debug, Default)]
+pub struct SteadyStates(Vec<(Option<SteadyStateKey>, ode::steady_state::SteadyState)>);
 
 /// Where an experiment's simulation starts (see [`Layout::start`]).
 #[derive(Debug, Clone)]
@@ -561,9 +601,10 @@ impl<'a> ProblemResiduals<'a> {
     /// Every experiment's prediction at estimated values `theta`, with sensitivities if asked.
     pub fn predictions(&self, theta: &[f64], sensitivities: bool) -> Result<Vec<Prediction>, String> {
         let mut out = Vec::with_capacity(self.problem.experiments.len());
+        let mut steady_states = SteadyStates::default();
         for ((exp, &method), &interpolate_stiff) in self.problem.experiments.iter().zip(&self.methods).zip(&self.interpolate_stiff) {
             let options = SolverOptions { interpolate_stiff, ..self.options };
-            let start = match self.layout.start(exp, theta, &options, sensitivities) {
+            let start = match self.layout.start_sharing(exp, theta, &options, sensitivities, &mut steady_states) {
                 Ok(s) => s,
                 Err(e) => {
                     *self.work.lock().unwrap_or_else(|e| e.into_inner()) += e.stats;
@@ -611,12 +652,13 @@ impl ProblemResiduals<'_> {
     pub fn residuals_and_adjoint(&self, theta: &[f64], weights: &mut dyn FnMut(&[f64]) -> Vec<f64>) -> Result<(Vec<f64>, Vec<f64>), String> {
         let mut runs = Vec::with_capacity(self.problem.experiments.len());
         let mut predictions = Vec::with_capacity(self.problem.experiments.len());
+        let mut steady_states = SteadyStates::default();
         for ((exp, &method), &interpolate_stiff) in self.problem.experiments.iter().zip(&self.methods).zip(&self.interpolate_stiff) {
             let options = SolverOptions { interpolate_stiff, ..self.options };
             // A pre-equilibrated start depends on the parameters through the steady state: its
             // sensitivities (cheap, by the implicit-function theorem) carry the adjoint's
             // dPhi/dx0 back to them.
-            let start = match self.layout.start(exp, theta, &options, exp.preequilibration.is_some()) {
+            let start = match self.layout.start_sharing(exp, theta, &options, exp.preequilibration.is_some(), &mut steady_states) {
                 Ok(s) => s,
                 Err(e) => {
                     *self.work.lock().unwrap_or_else(|e| e.into_inner()) += e.stats;

@@ -16,13 +16,22 @@
 //! direction of the initial state), and the adjoint of `Phi(x_ss)` is `lambda = J^-T dPhi/dx`,
 //! `dPhi/dp = -f_p^T lambda`, `dPhi/dx0 = 0`. The models of this field often conserve totals (A
 //! <-> B keeps A + B): J is singular at every state, the steady state depends on the start
-//! through the totals, and Newton's linear system has no unique solution. Then the steady state,
-//! its sensitivities and its gradient all come from integration to steady state: the forward
-//! sensitivities integrated along (converged when their own rates are small too), and the
-//! discrete adjoint of that integration. That was chosen over projecting out the conserved
-//! moieties because it needs nothing from the model beyond f and its derivatives: a conservation
-//! law need not be linear or written as one, and the integration's derivative is exact for
-//! whatever it conserves. J is taken as singular when the LU's smallest pivot is below
+//! through the totals, and Newton's linear system has no unique solution. Where the conserved
+//! quantities are linear, `W^T f(x, p) = 0` for every x and p (the moieties of a reaction
+//! network), they are found without any help from the model: W spans J's left null space, and a
+//! candidate is kept only if it annuls J and f_p term by term, to rounding, at two different
+//! states (the start and the steady state). The steady state on the start's totals then solves
+//! the bordered system `f(x) = 0, W^T x = W^T x_start`, whose matrix `B = [[J, W], [W^T, 0]]` is
+//! regular where the steady state is isolated within its totals; its sensitivities are
+//! `B [s; mu] = [-f_p dp; W^T s0]` (mu comes out zero: W^T f_p = 0), and the adjoint of
+//! `Phi(x_ss)` is `B^T [lambda; nu] = [dPhi/dx; 0]`, `dPhi/dp = -f_p^T lambda`,
+//! `dPhi/dx0 = W nu`: one LU and a solve per direction, exact derivatives of the computed state,
+//! where integrating the sensitivities to steady state costs a long stiff integration in every
+//! direction. Where no linear W explains the singularity (a nonlinear conservation law, a
+//! steady state that is not isolated), the steady state, its sensitivities and its gradient all
+//! come from integration to steady state: the forward sensitivities integrated along (converged
+//! when their own rates are small too), and the discrete adjoint of that integration, exact for
+//! whatever the flow conserves. J is taken as singular when the LU's smallest pivot is below
 //! `SINGULAR` times the largest entry of J (rounding leaves about 1e-16 of it on an exactly
 //! singular J; a regular J whose rates span ten decades still passes).
 //!
@@ -46,6 +55,12 @@ use crate::model::Model;
 /// A pivot below this fraction of J's largest entry makes J singular (see the module
 /// documentation).
 const SINGULAR: f64 = 1e-10;
+/// A conserved combination annuls f_x and f_p to rounding: each entry within this fraction of
+/// the sum of its terms' magnitudes (rounding leaves about n 1e-16 of it)...
+const CANCELLATION: f64 = 1e-10;
+/// ...or within this fraction of the matrix's largest entry (the rounding an SVD leaves in a
+/// null vector, about 1e-16 of it, times the entry).
+const FLOOR: f64 = 1e-13;
 
 /// How a steady state is sought.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,7 +101,12 @@ pub enum Route {
     /// Integration to `t0 + horizon`, then Newton; sensitivities by the implicit-function
     /// theorem.
     IntegrationThenNewton { horizon: f64 },
-    /// Integration to `t0 + horizon` (J singular: conserved totals); sensitivities integrated.
+    /// Newton on the bordered system of `totals` linear conserved quantities, from the start
+    /// (`horizon` 0) or after integration to `t0 + horizon`; sensitivities by the
+    /// implicit-function theorem on the bordered system.
+    ConservedTotals { horizon: f64, totals: usize },
+    /// Integration to `t0 + horizon` (J singular and no linear conservation explains it);
+    /// sensitivities integrated.
     Integration { horizon: f64 },
 }
 
@@ -96,6 +116,9 @@ pub struct SteadyState {
     /// dx_ss along each direction of the seeds (n values each), empty when none were given.
     pub sensitivities: Vec<Vec<f64>>,
     pub route: Route,
+    /// The conserved combinations W (one vector of n per quantity) of
+    /// [`Route::ConservedTotals`], empty otherwise.
+    pub conserved: Vec<Vec<f64>>,
     /// Work: Newton iterations, f and J evaluations, factorisations, and the integrations' steps.
     pub stats: Stats,
 }
@@ -122,28 +145,50 @@ pub fn steady_state(
 ) -> Result<SteadyState, IntegrationError> {
     let mut work = Work { model, p, options, stats: Stats::default() };
     validate(model, p, x_start, options).map_err(|m| work.fail(options.t0, FailureReason::BadProblem(m)))?;
-    let first = work.newton(x_start);
+    let done = |x: Vec<f64>, sensitivities, route, conserved: Option<Conservation>, stats| SteadyState {
+        x,
+        sensitivities,
+        route,
+        conserved: conserved.map_or_else(Vec::new, |c| c.w),
+        stats,
+    };
+    let first = work.newton(x_start, None);
     if let Newton::Converged(x) = first {
-        let sensitivities = work.implicit_sensitivities(&x, seeds)?;
-        return Ok(SteadyState { x, sensitivities, route: Route::Newton, stats: work.stats });
+        let sensitivities = work.implicit_sensitivities(&x, seeds, None)?;
+        return Ok(done(x, sensitivities, Route::Newton, None, work.stats));
     }
-    // Integration, with the sensitivities along when J is singular already (they will be needed).
     let singular = matches!(first, Newton::Singular);
-    let (horizon, mut x, mut sensitivities) = work.integrate(x_start, if singular { seeds } else { None })?;
-    match work.newton(&x) {
-        Newton::Converged(polished) => {
-            let sensitivities = work.implicit_sensitivities(&polished, seeds)?;
-            Ok(SteadyState { x: polished, sensitivities, route: Route::IntegrationThenNewton { horizon }, stats: work.stats })
-        }
-        Newton::Singular | Newton::Failed => {
-            if !singular && seeds.is_some() {
-                let (_, again, s) = work.integrate_to(x_start, seeds, horizon)?;
-                x = again;
-                sensitivities = s;
-            }
-            Ok(SteadyState { x, sensitivities, route: Route::Integration { horizon }, stats: work.stats })
+    if singular {
+        if let Some((x, conservation)) = work.conserved_newton(x_start, x_start)? {
+            let sensitivities = work.implicit_sensitivities(&x, seeds, Some(&conservation))?;
+            let route = Route::ConservedTotals { horizon: 0.0, totals: conservation.w.len() };
+            return Ok(done(x, sensitivities, route, Some(conservation), work.stats));
         }
     }
+    // Integration of the states alone: the sensitivities follow from the implicit-function
+    // theorem wherever Newton can polish the end point.
+    let (horizon, x, _) = work.integrate(x_start, None, 1.0)?;
+    match work.newton(&x, None) {
+        Newton::Converged(polished) => {
+            let sensitivities = work.implicit_sensitivities(&polished, seeds, None)?;
+            return Ok(done(polished, sensitivities, Route::IntegrationThenNewton { horizon }, None, work.stats));
+        }
+        Newton::Singular => {
+            if let Some((polished, conservation)) = work.conserved_newton(&x, x_start)? {
+                let sensitivities = work.implicit_sensitivities(&polished, seeds, Some(&conservation))?;
+                let route = Route::ConservedTotals { horizon, totals: conservation.w.len() };
+                return Ok(done(polished, sensitivities, route, Some(conservation), work.stats));
+            }
+        }
+        Newton::Failed => {}
+    }
+    let Some(seeds) = seeds else {
+        return Ok(done(x, Vec::new(), Route::Integration { horizon }, None, work.stats));
+    };
+    // The sensitivities integrated along, from the horizon the states needed on (their rates
+    // may need longer).
+    let (horizon, x, sensitivities) = work.integrate(x_start, Some(seeds), horizon)?;
+    Ok(done(x, sensitivities, Route::Integration { horizon }, None, work.stats))
 }
 
 /// The gradient of `Phi(x_ss)` with respect to the parameters and the start, given
@@ -168,16 +213,23 @@ pub fn steady_state_gradient(
         return Err(work.fail(options.t0, FailureReason::BadProblem(message)));
     }
     match state.route {
-        Route::Newton | Route::IntegrationThenNewton { .. } => {
-            let mut jt = work.jacobian(&state.x)?;
-            transpose(&mut jt, n);
+        Route::Newton | Route::IntegrationThenNewton { .. } | Route::ConservedTotals { .. } => {
+            // B^T [lambda; nu] = [dPhi/dx; 0], B = J bordered by the conserved W (just J
+            // without any).
+            let w = &state.conserved;
+            let mut bt = work.bordered_matrix(&state.x, w, true)?;
             let mut lambda = dphi_dx.to_vec();
-            work.solve(&mut jt, &mut lambda).map_err(|reason| work.fail(options.t0, reason))?;
+            lambda.resize(n + w.len(), 0.0);
+            work.solve(&mut bt, &mut lambda).map_err(|reason| work.fail(options.t0, reason))?;
             let mut gp = vec![0.0; p.len()];
-            model.rhs_vjp(options.t0, &state.x, p, &lambda, &mut [], &mut gp);
+            model.rhs_vjp(options.t0, &state.x, p, &lambda[..n], &mut [], &mut gp);
             work.stats.jvp_evals += 1;
             gp.iter_mut().for_each(|g| *g = -*g);
-            Ok(SteadyStateGradient { x0: vec![0.0; n], p: gp, stats: work.stats })
+            let mut x0 = vec![0.0; n];
+            for (wk, nu) in w.iter().zip(&lambda[n..]) {
+                x0.iter_mut().zip(wk).for_each(|(g, wi)| *g += nu * wi);
+            }
+            Ok(SteadyStateGradient { x0, p: gp, stats: work.stats })
         }
         Route::Integration { horizon } => {
             let t_out = [options.t0 + horizon];
@@ -214,6 +266,13 @@ fn validate(model: &dyn Model, p: &[f64], x_start: &[f64], options: &SteadyState
         return Err(format!("the horizon {} must be positive and t0 = {} finite", options.max_time, options.t0));
     }
     Ok(())
+}
+
+/// Linear conserved quantities: `w[k] . f(x, p) = 0` at every x and p, and `totals[k]` their
+/// values `w[k] . x_start`.
+struct Conservation {
+    w: Vec<Vec<f64>>,
+    totals: Vec<f64>,
 }
 
 enum Newton {
@@ -280,8 +339,37 @@ impl Work<'_> {
         Ok(())
     }
 
-    /// Damped Newton from `start`.
-    fn newton(&mut self, start: &[f64]) -> Newton {
+    /// J at x, bordered by the conserved combinations `w` when there are any:
+    /// `[[J, W], [W^T, 0]]` (with `transposed`, J^T in place of J), dense and row-major, of size
+    /// n + k.
+    fn bordered_matrix(&mut self, x: &[f64], w: &[Vec<f64>], transposed: bool) -> Result<Vec<f64>, IntegrationError> {
+        let n = x.len();
+        let mut j = self.jacobian(x)?;
+        if transposed {
+            transpose(&mut j, n);
+        }
+        if w.is_empty() {
+            return Ok(j);
+        }
+        let size = n + w.len();
+        let mut b = vec![0.0; size * size];
+        for r in 0..n {
+            b[r * size..r * size + n].copy_from_slice(&j[r * n..(r + 1) * n]);
+        }
+        for (k, wk) in w.iter().enumerate() {
+            for (i, &wi) in wk.iter().enumerate() {
+                b[i * size + n + k] = wi;
+                b[(n + k) * size + i] = wi;
+            }
+        }
+        Ok(b)
+    }
+
+    /// Damped Newton from `start`, on f(x) = 0 alone, or bordered by the conserved totals
+    /// `W^T x = W^T x_start` (which then stay exact along the iterates).
+    fn newton(&mut self, start: &[f64], conservation: Option<&Conservation>) -> Newton {
+        let n = start.len();
+        let w: &[Vec<f64>] = conservation.map_or(&[], |c| &c.w);
         let mut x = start.to_vec();
         let mut f = self.rhs(&x);
         if f.iter().any(|v| !v.is_finite()) {
@@ -289,13 +377,17 @@ impl Work<'_> {
         }
         for _ in 0..self.options.max_newton_iterations {
             self.stats.newton_iterations += 1;
-            let Ok(mut j) = self.jacobian(&x) else { return Newton::Failed };
+            let Ok(mut b) = self.bordered_matrix(&x, w, false) else { return Newton::Failed };
             let mut step: Vec<f64> = f.iter().map(|v| -v).collect();
-            match self.solve(&mut j, &mut step) {
+            if let Some(c) = conservation {
+                step.extend(c.w.iter().zip(&c.totals).map(|(wk, total)| total - dot(wk, &x)));
+            }
+            match self.solve(&mut b, &mut step) {
                 Ok(()) => {}
                 Err(FailureReason::SingularMatrix) => return Newton::Singular,
                 Err(_) => return Newton::Failed,
             }
+            step.truncate(n);
             if step.iter().any(|v| !v.is_finite()) {
                 return Newton::Failed;
             }
@@ -327,34 +419,128 @@ impl Work<'_> {
         Newton::Failed
     }
 
-    /// `-J^-1 f_p dp_j` for every direction (zero for the start's directions).
-    fn implicit_sensitivities(&mut self, x: &[f64], seeds: Option<&SensitivitySeeds>) -> Result<Vec<Vec<f64>>, IntegrationError> {
+    /// The steady state on the totals of `x_start` by the bordered Newton from `from`, where J
+    /// is singular there: the conserved combinations are read off J at `from` and checked at
+    /// `from` and `x_start`, and again at the steady state reached. None when no linear
+    /// conservation explains the singular J or the bordered Newton does not converge.
+    fn conserved_newton(&mut self, from: &[f64], x_start: &[f64]) -> Result<Option<(Vec<f64>, Conservation)>, IntegrationError> {
+        let Some(w) = self.conserved_combinations(from)? else { return Ok(None) };
+        if from != x_start && !self.conserves(&w, x_start)? {
+            return Ok(None);
+        }
+        let totals = w.iter().map(|wk| dot(wk, x_start)).collect();
+        let conservation = Conservation { w, totals };
+        match self.newton(from, Some(&conservation)) {
+            Newton::Converged(x) if self.conserves(&conservation.w, &x)? => Ok(Some((x, conservation))),
+            _ => Ok(None),
+        }
+    }
+
+    /// The left null vectors of `[f_x, f_p]` at x, each column scaled to unit length (which
+    /// leaves the left null space as it is): its left singular vectors of singular values at
+    /// most `SINGULAR` times the largest, if each annuls f_x and f_p there ([`Work::conserves`]).
+    /// J alone would do in exact arithmetic, but a null vector from an SVD is accurate only to
+    /// rounding times the ratio of the largest singular value to the smallest nonzero one, and
+    /// the rates of a reaction network span many decades (J's of Brannmark_JBC2010: 7e5 to
+    /// 1.4e-3): its null vectors then miss f_p's cancellation by 1e-10 of f_p's size, where
+    /// the scaled columns of both leave them exact to rounding.
+    fn conserved_combinations(&mut self, x: &[f64]) -> Result<Option<Vec<Vec<f64>>>, IntegrationError> {
+        let (n, np) = (x.len(), self.p.len());
+        let j = self.jacobian(x)?;
+        let fp = self.parameter_jacobian(x);
+        let mut columns: Vec<Vec<f64>> = (0..n).map(|c| (0..n).map(|r| j[r * n + c]).collect()).collect();
+        columns.extend((0..np).map(|c| (0..n).map(|r| fp[r * np + c]).collect::<Vec<f64>>()));
+        columns.retain_mut(|col| {
+            let length = col.iter().map(|v| v * v).sum::<f64>().sqrt();
+            col.iter_mut().for_each(|v| *v /= length);
+            length > 0.0 && length.is_finite()
+        });
+        if columns.is_empty() {
+            return Ok(None);
+        }
+        let a = nalgebra::DMatrix::from_fn(n, columns.len().max(n), |r, c| columns.get(c).map_or(0.0, |col| col[r]));
+        let svd = a.svd(true, false);
+        let Some(u) = svd.u else { return Ok(None) };
+        let largest = svd.singular_values.max();
+        let w: Vec<Vec<f64>> = (0..n)
+            .filter(|&k| svd.singular_values[k] <= SINGULAR * largest)
+            .map(|k| u.column(k).iter().copied().collect())
+            .collect();
+        if w.is_empty() || !self.conserves(&w, x)? {
+            return Ok(None);
+        }
+        Ok(Some(w))
+    }
+
+    /// f_p at x, dense and row-major (n x np).
+    fn parameter_jacobian(&mut self, x: &[f64]) -> Vec<f64> {
+        let np = self.p.len();
+        let mut fp = vec![0.0; x.len() * np];
+        self.model.jacobian_p(self.options.t0, x, self.p, &mut |r, c, v| fp[r * np + c] = v);
+        self.stats.jac_evals += 1;
+        fp
+    }
+
+    /// Whether every `w` annuls f_x and f_p at x: each entry of `w^T f_x` and `w^T f_p` is
+    /// within `CANCELLATION` of the sum of its terms' magnitudes, or of `FLOOR` times the
+    /// matrix's largest entry (a null vector from an SVD carries rounding of that size). A
+    /// linear conserved quantity meets this at every state; a combination that only happens to
+    /// be a left null vector of J at one state fails it elsewhere.
+    fn conserves(&mut self, w: &[Vec<f64>], x: &[f64]) -> Result<bool, IntegrationError> {
+        let (n, np) = (x.len(), self.p.len());
+        let j = self.jacobian(x)?;
+        let fp = self.parameter_jacobian(x);
+        let annuls = |m: &[f64], cols: usize, wk: &[f64]| {
+            let largest = m.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            (0..cols).all(|c| {
+                let (sum, size) = (0..n).fold((0.0, 0.0), |(s, a), r| (s + wk[r] * m[r * cols + c], a + (wk[r] * m[r * cols + c]).abs()));
+                sum.abs() <= CANCELLATION * size + FLOOR * largest
+            })
+        };
+        Ok(fp.iter().all(|v| v.is_finite()) && w.iter().all(|wk| annuls(&j, n, wk) && annuls(&fp, np, wk)))
+    }
+
+    /// `-J^-1 f_p dp_j` for every direction (zero for the start's directions), or with conserved
+    /// totals the first n of `B^-1 [-f_p dp_j; W^T s0_j]`.
+    fn implicit_sensitivities(
+        &mut self,
+        x: &[f64],
+        seeds: Option<&SensitivitySeeds>,
+        conservation: Option<&Conservation>,
+    ) -> Result<Vec<Vec<f64>>, IntegrationError> {
         let Some(seeds) = seeds else { return Ok(Vec::new()) };
         let n = x.len();
-        let j = self.jacobian(x)?;
-        let mut pivots = vec![0; n];
-        let mut lu = j;
+        let w: &[Vec<f64>] = conservation.map_or(&[], |c| &c.w);
+        let size = n + w.len();
+        let mut lu = self.bordered_matrix(x, w, false)?;
+        let mut pivots = vec![0; size];
         self.stats.factorizations += 1;
-        dense_lu_factor(&mut lu, n, &mut pivots).map_err(|_| self.fail(self.options.t0, FailureReason::SingularMatrix))?;
+        dense_lu_factor(&mut lu, size, &mut pivots).map_err(|_| self.fail(self.options.t0, FailureReason::SingularMatrix))?;
         let (mut f, zero) = (vec![0.0; n], vec![0.0; n]);
         let mut out = Vec::with_capacity(seeds.len());
-        for dp in &seeds.dp {
-            let mut s = vec![0.0; n];
+        for (s0, dp) in seeds.s0.iter().zip(&seeds.dp) {
+            let mut s = vec![0.0; size];
             if dp.iter().any(|&v| v != 0.0) {
-                self.model.rhs_jvp(self.options.t0, x, self.p, &zero, dp, &mut f, &mut s);
+                self.model.rhs_jvp(self.options.t0, x, self.p, &zero, dp, &mut f, &mut s[..n]);
                 self.stats.jvp_evals += 1;
-                s.iter_mut().for_each(|v| *v = -*v);
-                dense_lu_solve(&lu, n, &pivots, &mut s);
+                s[..n].iter_mut().for_each(|v| *v = -*v);
             }
+            for (k, wk) in w.iter().enumerate() {
+                s[n + k] = dot(wk, s0);
+            }
+            if s.iter().any(|&v| v != 0.0) {
+                dense_lu_solve(&lu, size, &pivots, &mut s);
+            }
+            s.truncate(n);
             out.push(s);
         }
         Ok(out)
     }
 
-    /// Integrates from `start` over horizons 1, 10, 100, .. until f (and the sensitivities'
+    /// Integrates from `start` over horizons `first`, 10 `first`, .. until f (and the sensitivities'
     /// rates, with seeds) are within the tolerance: the horizon, the state and the sensitivities.
-    fn integrate(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
-        let mut horizon = 1.0f64.min(self.options.max_time);
+    fn integrate(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>, first: f64) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
+        let mut horizon = first.min(self.options.max_time);
         loop {
             let (rate, x, s) = self.integrate_to(start, seeds, horizon)?;
             if rate <= 1.0 {
@@ -395,6 +581,10 @@ impl Work<'_> {
         }
         Ok((if rate.is_nan() { f64::INFINITY } else { rate }, x, sensitivities))
     }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 fn transpose(a: &mut [f64], n: usize) {

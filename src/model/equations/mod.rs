@@ -407,8 +407,17 @@ impl Definition {
         for (q, v) in info.states.iter_mut().zip(x0) {
             q.default = v;
         }
+        // The tape's and the inputs' full text (Debug prints every number so that it reads back
+        // to the same bits), hashed: equal for the same equations compiled twice.
+        let rhs_fingerprint = {
+            use std::hash::{Hash, Hasher};
+            let mut hasher = std::hash::DefaultHasher::new();
+            format!("{rhs:?} {signals:?} {n}").hash(&mut hasher);
+            hasher.finish()
+        };
         Ok(EquationModel {
             info,
+            rhs_fingerprint,
             initial_depends_on_parameters: initial.n_params() > 0,
             initial,
             outputs: Tape::new(&graph, &output_roots),
@@ -643,6 +652,8 @@ pub struct EquationModel {
     input_times: Vec<f64>,
     n_regs: usize,
     id: u64,
+    /// See [`Model::rhs_fingerprint`].
+    rhs_fingerprint: u64,
     /// Whether f may jump at a breakpoint: a `previous` input, or breakpoints in the text or in
     /// its conditions on time.
     jumps: bool,
@@ -848,6 +859,10 @@ impl Model for EquationModel {
 
     fn sparsity(&self) -> Sparsity {
         self.sparsity
+    }
+
+    fn rhs_fingerprint(&self) -> Option<u64> {
+        Some(self.rhs_fingerprint)
     }
 
     fn breakpoints_are_jumps(&self) -> bool {
