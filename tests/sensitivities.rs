@@ -213,3 +213,45 @@ atol = 1e-8
     );
     check(&problem, &initial_values(&problem));
 }
+
+/// Boehm_JProteomeRes2014's noise parameters (sd_*) appear in its noise formulas only: the states
+/// do not move with them (a simulation at a shifted sd_* gives the same states to the bit), so
+/// their directions are not integrated and come back as exact zeros, while every other
+/// direction comes out as when integrated alone, with the work of those directions only.
+#[test]
+fn directions_that_f_never_reads_are_zero_and_cost_nothing() {
+    use ident::ode::{simulate, OdeProblem, SensitivitySeeds};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/petab/Boehm_JProteomeRes2014/Boehm_JProteomeRes2014.yaml");
+    let problem = Problem::load(&path).unwrap();
+    let layout = Layout::new(&problem);
+    let exp = &problem.experiments[0];
+    let theta: Vec<f64> = problem.estimated().iter().map(|q| q.initial).collect();
+    let (p, x0) = layout.apply(exp, &theta);
+    let seeds = layout.seeds_at(exp, &theta);
+    let model = exp.model.as_ref();
+    let options = SolverOptions::default();
+    let run = |p: &[f64], seeds: Option<&SensitivitySeeds>| {
+        simulate(&OdeProblem { model, p, t0: exp.t0, x0: &x0, t_out: &exp.times, sensitivities: seeds }, Method::Esdirk5, &options).unwrap()
+    };
+    let noise: Vec<usize> = (0..seeds.len()).filter(|&j| layout.names[j].starts_with("sd_")).collect();
+    assert_eq!(noise.len(), 3, "{:?}", layout.names);
+    let plain = run(&p, None);
+    for &j in &noise {
+        let shifted: Vec<f64> = p.iter().zip(&seeds.dp[j]).map(|(v, d)| v + 0.5 * v.abs().max(1.0) * d).collect();
+        assert_eq!(run(&shifted, None).states, plain.states, "direction {}", layout.names[j]);
+    }
+    let all = run(&p, Some(&seeds));
+    let moving: Vec<usize> = (0..seeds.len()).filter(|j| !noise.contains(j)).collect();
+    let alone = SensitivitySeeds { s0: moving.iter().map(|&j| seeds.s0[j].clone()).collect(), dp: moving.iter().map(|&j| seeds.dp[j].clone()).collect() };
+    let reduced = run(&p, Some(&alone));
+    assert_eq!(all.states, reduced.states);
+    assert_eq!(all.stats, reduced.stats);
+    for k in 0..exp.times.len() {
+        for &j in &noise {
+            assert!(all.sensitivity(k, j).iter().all(|&v| v == 0.0), "sample {k}, direction {j}");
+        }
+        for (i, &j) in moving.iter().enumerate() {
+            assert_eq!(all.sensitivity(k, j), reduced.sensitivity(k, i), "sample {k}, direction {j}");
+        }
+    }
+}

@@ -256,6 +256,13 @@ pub trait Model: Send + Sync {
         None
     }
 
+    /// Which parameters f or the breakpoints may read: a parameter marked false moves neither,
+    /// so its forward sensitivities stay zero from a zero start (a noise parameter's). None
+    /// where that is not known (every parameter may).
+    fn rhs_parameters(&self) -> Option<&[bool]> {
+        None
+    }
+
     /// The initial state x0(t0, p): the states' defaults for a model whose initial values are
     /// numbers (every built-in one); a model written with initial-value expressions (an SBML
     /// initial assignment, `[model.initial]`) computes them from the parameters.

@@ -295,8 +295,42 @@ impl DenseOutput {
 /// every `Model::breakpoints` time inside that interval, so that no step straddles a kink; where
 /// such a time moves with the parameters (`Model::breakpoint_gradients`) and f jumps there, the
 /// sensitivities jump with it (`switching`).
+///
+/// A direction that starts at zero and moves only parameters that neither f nor the breakpoints
+/// read (`Model::rhs_parameters`: a noise parameter's) has S = 0 throughout: it is not
+/// integrated, and its sensitivities are written as zeros.
 pub fn simulate(problem: &OdeProblem, method: Method, options: &SolverOptions) -> Result<Trajectory, IntegrationError> {
-    run(problem, method, options, false).map(|(trajectory, _)| trajectory)
+    let (Some(seeds), Some(reads)) = (problem.sensitivities, problem.model.rhs_parameters()) else {
+        return run(problem, method, options, false).map(|(trajectory, _)| trajectory);
+    };
+    let moving: Vec<bool> = seeds
+        .s0
+        .iter()
+        .zip(&seeds.dp)
+        .map(|(s0, dp)| s0.iter().any(|&v| v != 0.0) || dp.iter().zip(reads).any(|(&v, &read)| v != 0.0 && read) || dp.len() != reads.len())
+        .collect();
+    if moving.iter().all(|&m| m) {
+        return run(problem, method, options, false).map(|(trajectory, _)| trajectory);
+    }
+    // The directions left out are checked as the others are.
+    validate(problem, options).map_err(|message| IntegrationError { t: problem.t0, reason: FailureReason::BadProblem(message), stats: Stats::default() })?;
+    let kept = |v: &Vec<Vec<f64>>| v.iter().zip(&moving).filter(|(_, &m)| m).map(|(d, _)| d.clone()).collect();
+    let reduced = SensitivitySeeds { s0: kept(&seeds.s0), dp: kept(&seeds.dp) };
+    let (mut trajectory, _) = run(&OdeProblem { sensitivities: Some(&reduced), ..*problem }, method, options, false)?;
+    let n = trajectory.n_states;
+    let (m_all, m_kept) = (seeds.len(), reduced.len());
+    let mut sensitivities = vec![0.0; trajectory.t.len() * m_all * n];
+    for k in 0..trajectory.t.len() {
+        let mut j_kept = 0;
+        for (j, _) in moving.iter().enumerate().filter(|(_, &m)| m) {
+            let from = (k * m_kept + j_kept) * n;
+            sensitivities[(k * m_all + j) * n..(k * m_all + j + 1) * n].copy_from_slice(&trajectory.sensitivities[from..from + n]);
+            j_kept += 1;
+        }
+    }
+    trajectory.sensitivities = sensitivities;
+    trajectory.n_sens = m_all;
+    Ok(trajectory)
 }
 
 /// As [`simulate`], keeping every accepted step for the adjoint sweep ([`adjoint::gradient`]).

@@ -415,13 +415,19 @@ impl Definition {
             format!("{rhs:?} {signals:?} {n}").hash(&mut hasher);
             hasher.finish()
         };
+        let mut rhs_parameters = vec![false; info.n_parameters()];
+        let breakpoints = Tape::new(&graph, &breakpoint_roots);
+        for k in rhs.parameters().chain(breakpoints.parameters()) {
+            rhs_parameters[k] = true;
+        }
         Ok(EquationModel {
             info,
             rhs_fingerprint,
+            rhs_parameters,
             initial_depends_on_parameters: initial.n_params() > 0,
             initial,
             outputs: Tape::new(&graph, &output_roots),
-            breakpoints: Tape::new(&graph, &breakpoint_roots),
+            breakpoints,
             rhs,
             signals,
             sparsity,
@@ -654,6 +660,8 @@ pub struct EquationModel {
     id: u64,
     /// See [`Model::rhs_fingerprint`].
     rhs_fingerprint: u64,
+    /// See [`Model::rhs_parameters`].
+    rhs_parameters: Vec<bool>,
     /// Whether f may jump at a breakpoint: a `previous` input, or breakpoints in the text or in
     /// its conditions on time.
     jumps: bool,
@@ -863,6 +871,10 @@ impl Model for EquationModel {
 
     fn rhs_fingerprint(&self) -> Option<u64> {
         Some(self.rhs_fingerprint)
+    }
+
+    fn rhs_parameters(&self) -> Option<&[bool]> {
+        Some(&self.rhs_parameters)
     }
 
     fn breakpoints_are_jumps(&self) -> bool {

@@ -193,6 +193,11 @@ impl Tape {
         self.params.len()
     }
 
+    /// The indices of the parameters the roots read.
+    pub fn parameters(&self) -> impl Iterator<Item = usize> + '_ {
+        self.params.iter().map(|&(_, i)| i as usize)
+    }
+
     /// Fills the registers: the leaves, then every instruction. With `same_time`, the caller
     /// vouches that the registers hold this tape's values at this t already (for other states
     /// or parameters), and the part that depends on t alone is not computed again: the
