@@ -21,6 +21,12 @@
 //!   Serban & Hindmarsh 2005): once a stage's Newton has converged, that stage's linear
 //!   sensitivity equation `W = base_S + h gamma (f_x(Z_i) W + f_p dp)` is iterated with the same
 //!   factorisation of M, every direction at once, with exact products from `Model::rhs_jvp_many`.
+//!   Where J costs no more columns (its colours: n dense, the band's width banded) than twice
+//!   the directions, the stage's own `M_i = I - h gamma f_x(t_i, Z_i)` is loaded and factored
+//!   instead: the stage equation is linear in W, so one corrector iteration with M_i solves it
+//!   exactly, where M of the step's start needed about 3.5 (Brannmark_JBC2010, 14 directions:
+//!   3.5 x 14 products a stage, against one J of 9 columns and 14 products; the break-even is
+//!   near 2.5 times the directions).
 //!
 //! Dense output, no step stopping at a sample:
 //! - on a non-stiff step (h |J| <= 1), Hermite interpolation of the values and derivatives at the
@@ -144,6 +150,9 @@ pub enum Attempt {
 pub struct Stepper {
     tab: Tableau,
     pub newton: NewtonMatrix,
+    /// `I - h gamma f_x(t_i, Z_i)` of the current stage, for the sensitivities, where that pays
+    /// (see the module documentation).
+    stage_matrix: Option<NewtonMatrix>,
     n: usize,
     m: usize,
     len: usize,
@@ -192,9 +201,14 @@ impl Stepper {
     pub fn new(n: usize, m: usize, sparsity: Sparsity, options: &SolverOptions) -> Stepper {
         let len = n * (1 + m);
         let rtol = options.rtol;
+        let colours = match sparsity {
+            Sparsity::Dense => n,
+            Sparsity::Banded { lower, upper } => (lower + upper + 1).min(n),
+        };
         Stepper {
             tab: tableau(),
             newton: NewtonMatrix::new(n, sparsity),
+            stage_matrix: (m > 0 && colours <= 2 * m).then(|| NewtonMatrix::new(n, sparsity)),
             n,
             m,
             len,
@@ -395,10 +409,24 @@ impl Stepper {
                 let sens = n..len;
                 let mut iterations = 0;
                 let z = &*z;
+                // With the stage's own M_i the first iteration is the solution (eta 0 ends
+                // the iteration there); if J or M_i fails, the step's M iterates as usual.
+                let exact = match self.stage_matrix.as_mut() {
+                    Some(stage) => {
+                        sys.stats.jac_evals += 1;
+                        sys.stats.factorizations += 1;
+                        stage.load_jacobian(sys.model, ti, z, sys.p) && stage.factor(hg).is_ok()
+                    }
+                    None => false,
+                };
+                let (matrix, eta_start) = match (&self.stage_matrix, exact) {
+                    (Some(stage), true) => (stage, 0.0),
+                    _ => (&self.newton, eta.max(f64::EPSILON)),
+                };
                 let result = Self::iterate(
-                    &self.newton,
+                    matrix,
                     self.kappa,
-                    eta.max(f64::EPSILON),
+                    eta_start,
                     hg,
                     &self.base[sens.clone()],
                     &self.scale[sens.clone()],
