@@ -248,6 +248,21 @@ pub trait Model: Send + Sync {
         Sparsity::Dense
     }
 
+    /// A number two models share only when their right-hand sides are the same function of
+    /// (t, x, p) (the same compiled equations and inputs), so that what one computes holds for
+    /// the other: experiments compiled one by one from the same model file then share a steady
+    /// state. None where that is not known.
+    fn rhs_fingerprint(&self) -> Option<u64> {
+        None
+    }
+
+    /// Which parameters f or the breakpoints may read: a parameter marked false moves neither,
+    /// so its forward sensitivities stay zero from a zero start (a noise parameter's). None
+    /// where that is not known (every parameter may).
+    fn rhs_parameters(&self) -> Option<&[bool]> {
+        None
+    }
+
     /// The initial state x0(t0, p): the states' defaults for a model whose initial values are
     /// numbers (every built-in one); a model written with initial-value expressions (an SBML
     /// initial assignment, `[model.initial]`) computes them from the parameters.
