@@ -26,7 +26,7 @@ reach it (within 1e-6 relative), as scipy_fit.py counts.
 
 Run from the repository root, after `cargo build --release` and `cargo bench --bench fit`:
 
-    /work/venv-wp/bin/python benches/casadi_fit.py [--rounds 3] [--ident target/release/ident]
+    python3 benches/casadi_fit.py [--rounds 3] [--ident target/release/ident]
 """
 
 import argparse

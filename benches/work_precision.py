@@ -40,8 +40,8 @@ list Jacobians and LU factorisations apart.
 
 Run from the repository root (after `cargo build --release`):
 
-    /work/venv-wp/bin/python benches/work_precision.py [--problems nozzle20,ex4,...]
-        [--ident target/release/ident] [--amici-python /work/venv-amici/bin/python]
+    python3 benches/work_precision.py [--problems nozzle20,ex4,...]
+        [--ident target/release/ident] [--amici-python $AMICI_VENV/bin/python]
         [--out benches/work_precision] [--json target/bench/work_precision.json]
         [--rtols 1e-4,1e-6,...] [--replot]
 
@@ -790,7 +790,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--problems", default="ex4,nozzle20,ex5,boehm,nozzle200,brannmark")
     parser.add_argument("--ident", default=str(ROOT / "target/release/ident"))
-    parser.add_argument("--amici-python", default="/work/venv-amici/bin/python")
+    parser.add_argument("--amici-python", default=os.environ.get("AMICI_PYTHON", sys.executable),
+                        help="a Python with AMICI 1.0.1 (default: $AMICI_PYTHON, else this one)")
     parser.add_argument("--out", default=str(ROOT / "benches/work_precision"))
     parser.add_argument("--json", default=str(ROOT / "target/bench/work_precision.json"))
     parser.add_argument("--rtols", default=",".join(f"{r:g}" for r in RTOLS), help="the tolerances of the curves")
