@@ -337,6 +337,15 @@ pub trait Equations: Send + Sync + 'static {
     fn rhs_vjp(&self, _t: f64, _x: &[f64], _p: &[f64], _lambda: &[f64], _gx: &mut [f64], _gp: &mut [f64]) -> bool {
         false
     }
+
+    /// `gx += h_x^T mu` and `gp += h_p^T mu` for `mu` over the outputs beyond the states, by
+    /// hand, for a model whose observed outputs are cheap in closed form while taping them
+    /// records the whole output function at every sample the adjoint takes in. Returns false,
+    /// the default (or for a `mu` the hand-written pass does not cover), to leave it to the
+    /// tape, which it is tested against.
+    fn outputs_vjp(&self, _t: f64, _x: &[f64], _p: &[f64], _mu: &[f64], _gx: &mut [f64], _gp: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// Adapter: any [`Equations`] is a [`Model`], with derivatives by forward-mode AD (dual
@@ -548,7 +557,7 @@ impl<E: Equations> Model for BuiltIn<E> {
         for (g, m) in gx.iter_mut().zip(&mu[..n]) {
             *g += m;
         }
-        if mu[n..].iter().all(|&m| m == 0.0) {
+        if mu[n..].iter().all(|&m| m == 0.0) || self.0.outputs_vjp(t, x, p, &mu[n..], gx, gp) {
             return;
         }
         reverse::gradient(x, p, &mu[n..], |xr, pr, out| self.0.outputs(t, xr, pr, out), gx, gp);

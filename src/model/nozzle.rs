@@ -454,6 +454,23 @@ impl Equations for Nozzle {
         y[7] = ts;
     }
 
+    /// The layer means T2 and T4 (outputs 1 and 3), the outputs a field problem observes at
+    /// each of its hundreds of samples, by hand: each node's weight is 1/n and no parameter
+    /// enters. Any other output observed goes to the tape.
+    fn outputs_vjp(&self, _t: f64, x: &[f64], _p: &[f64], mu: &[f64], gx: &mut [f64], _gp: &mut [f64]) -> bool {
+        if mu.iter().enumerate().any(|(k, &m)| m != 0.0 && k != 1 && k != 3) {
+            return false;
+        }
+        let n = self.at.n;
+        debug_assert_eq!(x.len(), 2 * n);
+        if !gx.is_empty() {
+            let (layer2, layer4) = gx.split_at_mut(n);
+            layer2.iter_mut().for_each(|g| *g += mu[1] / n as f64);
+            layer4.iter_mut().for_each(|g| *g += mu[3] / n as f64);
+        }
+        true
+    }
+
     /// The chain's reverse pass by hand: the adjoint of a field problem calls this at every
     /// stage of every step, and the taped sweep records some ten operations per node for it
     /// (about twelve evaluations of f at 200 nodes; this pass costs about one). The radiating
@@ -653,6 +670,33 @@ mod tests {
                             close(&gp_only, &want_p, &p, "f_p^T lambda alone");
                         }
                     }
+                }
+            }
+        }
+    }
+
+    /// The hand-written product of the layer means against the tape's, and any other output
+    /// left to the tape.
+    #[test]
+    fn hand_written_output_product_matches_the_taped_one() {
+        for conductivity in ["per_layer", "per_cell"] {
+            for nodes in [1, 3, 7] {
+                let nozzle = Nozzle::new(&options("radiation", nodes, conductivity), &Constants::new()).unwrap();
+                let m = model("radiation", nodes, conductivity);
+                let p = test_parameters(m.as_ref());
+                let no = nozzle.info().outputs.len();
+                for x in test_states(nodes as usize) {
+                    let mut mu = vec![0.0; no];
+                    (mu[1], mu[3]) = (0.7, -1.3);
+                    let (mut want_x, mut want_p) = (vec![0.0; x.len()], vec![0.0; p.len()]);
+                    crate::model::reverse::gradient(&x, &p, &mu, |xr, pr, out| nozzle.outputs(1.0, xr, pr, out), &mut want_x, &mut want_p);
+                    let (mut gx, mut gp) = (vec![0.0; x.len()], vec![0.0; p.len()]);
+                    assert!(Equations::outputs_vjp(&nozzle, 1.0, &x, &p, &mu, &mut gx, &mut gp));
+                    for (g, w) in gx.iter().zip(&want_x).chain(gp.iter().zip(&want_p)) {
+                        assert!((g - w).abs() <= 1e-15, "{conductivity} {nodes}: {g} vs {w}");
+                    }
+                    mu[0] = 1.0;
+                    assert!(!Equations::outputs_vjp(&nozzle, 1.0, &x, &p, &mu, &mut gx, &mut gp), "T1 is the tape's");
                 }
             }
         }
