@@ -400,6 +400,33 @@ const VARIANTS: [Variant; 8] = [
 /// Points (a0, k1, k2, scale_b, noise_c1) inside the bounds, every residual away from zero.
 const POINTS: [[f64; 5]; 3] = [[1.0, 0.8, 0.6, 2.0, 0.3], [1.2, 0.5, 0.9, 1.5, 0.5], [0.8, 1.1, 0.4, 2.5, 0.2]];
 
+/// The gradient of half the sum of squares, J^T r, by the forward sensitivities (from `e`, the
+/// evaluation at `theta`) and by the adjoint, against central differences of `objective` (step
+/// 1e-6 relative: truncation about 1e-12, rounding about 1e-10 of the objective's terms of
+/// order 10-100). The integrator's rtol 1e-8 relative error of the states and sensitivities,
+/// amplified by terms up to about 100 in each component, allows 1e-5 of the largest component.
+fn gradients_match_differences(
+    model: &ident::objective::ProblemResiduals<'_>,
+    theta: [f64; 5],
+    e: &ident::estimate::Evaluation,
+    objective: impl Fn(&[f64]) -> f64,
+    what: impl Fn(&str, usize) -> String,
+) {
+    let forward = e.jacobian.as_ref().unwrap().tr_mul(&e.residuals);
+    let (_, adjoint) = model.residuals_and_adjoint(&theta, &mut |r| r.to_vec()).unwrap();
+    let largest = (0..5).map(|k| forward[k].abs()).fold(1.0, f64::max);
+    for k in 0..5 {
+        let h = 1e-6 * theta[k];
+        let (mut up, mut down) = (theta, theta);
+        up[k] += h;
+        down[k] -= h;
+        let fd = (objective(&up) - objective(&down)) / (2.0 * h);
+        for (how, g) in [("forward", forward[k]), ("adjoint", adjoint[k])] {
+            assert!((g - fd).abs() <= 1e-5 * largest, "{} = {g} vs {fd}", what(how, k));
+        }
+    }
+}
+
 #[test]
 fn the_squares_form_is_the_objective_written_out_and_so_are_its_gradients() {
     for (n, v) in VARIANTS.iter().enumerate() {
@@ -419,31 +446,9 @@ fn the_squares_form_is_the_objective_written_out_and_so_are_its_gradients() {
             let want = hand_objective(v, &theta);
             offsets.push(half - want);
 
-            // Gradients: J^T r by the forward sensitivities and by the adjoint, against central
-            // differences of the hand objective (step 1e-6 relative: truncation about 1e-12,
-            // rounding about 1e-10 of the objective's terms of order 10-100).
-            let forward = e.jacobian.unwrap().tr_mul(&e.residuals);
-            let (_, adjoint) = model.residuals_and_adjoint(&theta, &mut |r| r.to_vec()).unwrap();
-            let largest = (0..5).map(|k| forward[k].abs()).fold(1.0, f64::max);
-            for k in 0..5 {
-                let h = 1e-6 * theta[k];
-                let (mut up, mut down) = (theta, theta);
-                up[k] += h;
-                down[k] -= h;
-                let fd = (hand_objective(v, &up) - hand_objective(v, &down)) / (2.0 * h);
-                // The integrator's rtol 1e-8 relative error of the states and sensitivities,
-                // amplified by terms up to about 100 in each component: 1e-5 of the largest.
-                for (how, g) in [("forward", forward[k]), ("adjoint", adjoint[k])] {
-                    assert!(
-                        (g - fd).abs() <= 1e-5 * largest,
-                        "{} ({:?}, {:?}) at {theta:?}: {how} d/d{} = {g} vs {fd}",
-                        v.prior,
-                        v.a,
-                        v.b,
-                        names[k]
-                    );
-                }
-            }
+            gradients_match_differences(&model, theta, &e, |t| hand_objective(v, t), |how, k| {
+                format!("{} ({:?}, {:?}) at {theta:?}: {how} d/d{}", v.prior, v.a, v.b, names[k])
+            });
         }
         // Integration error of the residuals (rtol 1e-8) times residuals of order 1-10.
         for o in &offsets {
@@ -529,19 +534,7 @@ fn steady_state_data_sit_at_the_conditions_steady_states() {
     let (model, _, _) = ident::fit::residuals(&problem, ident::objective::Differentiation::Forward).unwrap();
     for theta in POINTS {
         let e = model.evaluate(&theta, true).unwrap();
-        let forward = e.jacobian.unwrap().tr_mul(&e.residuals);
-        let (_, adjoint) = model.residuals_and_adjoint(&theta, &mut |r| r.to_vec()).unwrap();
-        let largest = (0..5).map(|k| forward[k].abs()).fold(1.0, f64::max);
-        for k in 0..5 {
-            let h = 1e-6 * theta[k];
-            let (mut up, mut down) = (theta, theta);
-            up[k] += h;
-            down[k] -= h;
-            let fd = (steady_nllh(&up) - steady_nllh(&down)) / (2.0 * h);
-            for (how, g) in [("forward", forward[k]), ("adjoint", adjoint[k])] {
-                assert!((g - fd).abs() <= 1e-5 * largest, "at {theta:?}: {how} component {k} = {g} vs {fd}");
-            }
-        }
+        gradients_match_differences(&model, theta, &e, steady_nllh, |how, k| format!("at {theta:?}: {how} component {k}"));
     }
 }
 

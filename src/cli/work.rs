@@ -35,8 +35,7 @@ pub fn report(problem: &Problem, theta: &[f64], sensitivities: bool, repeat: usi
     }
     let runs = walls.len();
     // Every run repeats the same work to the step, so one run's share is the total over runs.
-    let total = model.work();
-    let per_run = |v: usize| v / runs;
+    let per_run = model.work() / runs;
     let predictions = first.expect("at least one run");
     let experiments: Vec<serde_json::Value> = problem
         .experiments
@@ -64,12 +63,7 @@ pub fn report(problem: &Problem, theta: &[f64], sensitivities: bool, repeat: usi
         "values": theta,
         "sensitivities": sensitivities,
         "experiments": experiments,
-        "stats": {
-            "steps": per_run(total.steps), "rejected_steps": per_run(total.rejected_steps),
-            "rhs_evals": per_run(total.rhs_evals), "jvp_evals": per_run(total.jvp_evals),
-            "jac_evals": per_run(total.jac_evals), "factorizations": per_run(total.factorizations),
-            "newton_iterations": per_run(total.newton_iterations),
-        },
+        "stats": per_run,
         "runs": runs,
         "wall_s": median(walls),
         "cpu_s": median(cpus),

@@ -392,6 +392,11 @@ mod tests {
     }
 
     /// y = a + b t, 40 samples with sigma 0.1: the residual model and the sample times.
+    /// The straight line's intercept a and slope b, free in [-10, 10], starting at 0.
+    fn line_config(t: &[f64]) -> EstimationConfig {
+        EstimationConfig::new(vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)], t.len())
+    }
+
     fn line() -> (Closure, Vec<f64>) {
         let t: Vec<f64> = (0..40).map(|i| 0.25 * i as f64).collect();
         let y: Vec<f64> = t.iter().enumerate().map(|(i, t)| 1.5 - 0.7 * t + 0.3 * noise(i)).collect();
@@ -415,10 +420,7 @@ mod tests {
     #[test]
     fn linear_model_profile_interval_is_the_wald_interval() {
         let (model, t) = line();
-        let config = EstimationConfig::new(
-            vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
-            t.len(),
-        );
+        let config = line_config(&t);
         let fit = estimate(&model, &config, &|_| {}).unwrap();
         let profiles = profile(&model, &config, &fit, &|_| {}).unwrap();
         for (k, pr) in profiles.iter().enumerate() {
@@ -509,10 +511,7 @@ mod tests {
     #[test]
     fn sides_run_apart_assemble_into_the_same_profile() {
         let (model, t) = line();
-        let config = EstimationConfig::new(
-            vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
-            t.len(),
-        );
+        let config = line_config(&t);
         let fit = estimate(&model, &config, &|_| {}).unwrap();
         let whole = profile(&model, &config, &fit, &|_| {}).unwrap();
         let plan = ProfilePlan::new(&config, &fit).unwrap();
@@ -598,10 +597,7 @@ mod tests {
             crate::estimate::Regularization::ridge(&[1.0, -1.0], 3000.0).unwrap(),
             crate::estimate::Regularization::smoothness(2, vec![0..2], 2000.0).unwrap(),
         ] {
-            let mut config = EstimationConfig::new(
-                vec![space("a", 0.0, -10.0, 10.0, Scale::Lin), space("b", 0.0, -10.0, 10.0, Scale::Lin)],
-                t.len(),
-            );
+            let mut config = line_config(&t);
             config.regularization = Some(reg.clone());
             let fit = estimate(&model, &config, &|_| {}).unwrap();
             let plain = estimate(&model, &EstimationConfig { regularization: None, ..config.clone() }, &|_| {}).unwrap();
