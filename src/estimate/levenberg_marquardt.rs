@@ -38,8 +38,11 @@
 //!
 //! ## Stopping
 //!
-//! Gradient: |g_proj|_inf <= tol_g (1 + F), g_proj the gradient with components pushing out of an
-//! active bound removed. Step: |d| <= tol_x (|theta| + tol_x). Objective: an accepted step whose
+//! Gradient: |g_k| <= tol_g |J_k| |psi(r)| for every component of g_proj, the gradient with
+//! components pushing out of an active bound removed: the cosine between the residuals and
+//! each column of J (MINPACK's gtol test), blind to the objective's scale. A test against
+//! tol_g (1 + F) stopped starts on a plateau at once (columns of norm 1e-7 give a gradient as
+//! small whatever the misfit). Step: |d| <= tol_x (|theta| + tol_x). Objective: an accepted step whose
 //! actual and predicted reductions are both <= tol_f F (MINPACK's ftol test). Damping limit: lambda
 //! above 1e16 (no reduction possible at machine precision). The reason is kept in [`Termination`].
 //!
@@ -214,8 +217,10 @@ impl LevenbergMarquardt {
         })
     }
 
-    fn gradient_converged(&self, theta: &DVector<f64>, g: &DVector<f64>, cost: f64) -> bool {
-        self.projected_gradient(theta, g).amax() <= self.tol_gradient * (1.0 + cost)
+    fn gradient_converged(&self, theta: &DVector<f64>, g: &DVector<f64>, j: &DMatrix<f64>, r: &DVector<f64>) -> bool {
+        let psi = r.map(|v| self.loss.psi(v)).norm();
+        let g = self.projected_gradient(theta, g);
+        j.column_iter().zip(g.iter()).all(|(c, gk)| gk.abs() <= self.tol_gradient * c.norm() * psi)
     }
 
     /// A rejected step: raise the damping (Nielsen), stop when it overflows.
@@ -284,7 +289,7 @@ where
         self.nu = 2.0;
         let cost = self.loss.objective(r.as_slice());
         let g = self.gradient(&j, &r);
-        if self.gradient_converged(&theta, &g, cost) {
+        if self.gradient_converged(&theta, &g, &j, &r) {
             self.stop = Some(Termination::GradientTolerance);
         }
         Ok((
@@ -330,7 +335,7 @@ where
             self.stop = Some(Termination::ObjectiveTolerance);
         }
         let g = self.gradient(&j, &trial.residuals);
-        if self.gradient_converged(&trial.theta, &g, trial.cost) {
+        if self.gradient_converged(&trial.theta, &g, &j, &trial.residuals) {
             self.stop = Some(Termination::GradientTolerance);
         }
         let state = state

@@ -13,6 +13,7 @@ use argmin::core::{Executor, Jacobian, Operator, State, TerminationReason};
 use nalgebra::{DMatrix, DVector};
 
 use super::bounded_step::FeasibleSet;
+use super::hierarchical;
 use super::levenberg_marquardt::{LevenbergMarquardt, LmState, Termination};
 use super::{lbfgs, robust, scale, Counters, EstimationConfig, Evaluation, EvaluationError, LocalFit, Loss, Method, Regularization, ResidualModel, Scale, WARM_UP_TOLERANCES};
 /// Relative change of the noise scales between alternation rounds that ends the alternation.
@@ -128,6 +129,25 @@ impl Jacobian for WeightedResiduals<'_> {
 /// One start: the warm-up phase on the model's twin when there is one, then the full phase from
 /// where the warm-up ended (see the module documentation).
 pub(crate) fn run_start(
+    model: &dyn ResidualModel,
+    config: &EstimationConfig,
+    feasible: &FeasibleSet,
+    theta0: DVector<f64>,
+) -> Result<LocalFit, String> {
+    let Some(split) = hierarchical::Split::new(model, config) else {
+        return run_phases(model, config, feasible, theta0);
+    };
+    let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
+    let start = scale::to_natural(&scales, theta0.as_slice());
+    let outer_config = split.outer_config(config);
+    let outer = split.outer_model(model, config, &start);
+    let theta0 = DVector::from_vec(split.outer_part(theta0.as_slice()));
+    let fit = run_phases(&outer, &outer_config, &super::multistart::feasible_set(&outer_config), theta0)?;
+    outer.restate(config, fit)
+}
+
+/// The start's phases on `model` (see [`run_start`]).
+fn run_phases(
     model: &dyn ResidualModel,
     config: &EstimationConfig,
     feasible: &FeasibleSet,
@@ -598,6 +618,34 @@ fn local_result(
         converged,
         interrupted: false,
     }
+}
+
+/// `fit` (a fit of the outer parameters, see `hierarchical`) stated in every parameter of
+/// `config` at full point `p` (natural units) with the residuals `r` and Jacobian `j`
+/// (natural units) there.
+pub(super) fn restated(config: &EstimationConfig, p: &[f64], r: DVector<f64>, j: DMatrix<f64>, fit: LocalFit) -> LocalFit {
+    let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
+    let theta = scale::to_optimiser(&scales, p);
+    let j = hierarchical::in_optimiser_scale(config, &theta, j);
+    let gradient = j.tr_mul(&r.map(|v| config.loss.psi(v)));
+    let n = config.sigma.len();
+    let mut full = local_result(
+        config,
+        &scales,
+        &vec![1.0; n],
+        DVector::from_vec(theta),
+        r,
+        j,
+        gradient,
+        0.0,
+        fit.noise_scales,
+        fit.counters,
+        fit.termination,
+        fit.converged,
+    );
+    full.warm_up = fit.warm_up;
+    full.interrupted = fit.interrupted;
+    full
 }
 
 pub(super) fn noise_estimated(config: &EstimationConfig) -> bool {

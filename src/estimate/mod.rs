@@ -35,6 +35,7 @@ pub mod bootstrap;
 pub mod bounded_step;
 pub mod lbfgs;
 pub mod discrepancy;
+mod hierarchical;
 pub mod levenberg_marquardt;
 pub mod local_fit;
 pub mod multistart;
@@ -78,6 +79,24 @@ pub trait ResidualModel: Sync {
     /// of each start (see the module documentation); None when the model has no such twin.
     fn warm_up(&self) -> Option<&dyn ResidualModel> {
         None
+    }
+
+    /// The parameters (indices) whose best value given all the others the model finds in
+    /// closed form: noise sigmas that are parameters of their own (see `hierarchical`).
+    fn inner_parameters(&self) -> Vec<usize> {
+        Vec::new()
+    }
+
+    /// As [`ResidualModel::evaluate`] at p with each inner parameter replaced by its best value
+    /// given the others, within `bounds` (natural units, one pair per inner parameter): the
+    /// point used and the evaluation there, whose Jacobian is the partial one at that point.
+    fn evaluate_inner_optimal(
+        &self,
+        p: &[f64],
+        _bounds: &[(f64, f64)],
+        jacobian: bool,
+    ) -> Result<(Vec<f64>, Evaluation), EvaluationError> {
+        Ok((p.to_vec(), self.evaluate(p, jacobian)?))
     }
 
     /// The residuals at p and the product J^T w (natural units) with weights `w = weights(r)`
@@ -152,10 +171,13 @@ pub struct NoiseGroups {
 }
 
 /// Stopping tolerances of the warm-up phase: it ends once an accepted step lowers the objective
-/// by less than 1e-4 of itself (or the step or gradient are as small), i.e. once the iterate is
+/// by less than 1e-6 of itself (or the step or gradient are as small), i.e. once the iterate is
 /// near a minimum where the full model's accuracy matters; the full phase then converges in a
-/// few iterations.
-pub const WARM_UP_TOLERANCES: Tolerances = Tolerances { gradient: 1e-6, step: 1e-4, objective: 1e-4 };
+/// few iterations. 1e-4 ended it on the first slow step of a start on a plateau, leaving the
+/// whole descent to the full-accuracy phase (a likelihood's sum of squares carries a constant
+/// of the error-model residuals, so its relative reductions look small): on Boehm's 20 starts
+/// 1e-6 takes 1.5 s of CPU where 1e-4 took 2.2 s (benches/README.md, section 11).
+pub const WARM_UP_TOLERANCES: Tolerances = Tolerances { gradient: 1e-6, step: 1e-4, objective: 1e-6 };
 
 /// Stopping tolerances of each local run (see `levenberg_marquardt`).
 #[derive(Debug, Clone, Copy)]

@@ -150,6 +150,15 @@ pub struct StartPlan {
     pub fallback: Option<StartRecord>,
 }
 
+/// The bounds (in the optimiser's scale) and linear constraints of `config`.
+pub(super) fn feasible_set(config: &EstimationConfig) -> FeasibleSet {
+    let scales: Vec<Scale> = config.parameters.iter().map(|q| q.scale).collect();
+    let bound = |f: fn(&super::ParameterSpace) -> f64| {
+        DVector::from_vec(scale::to_optimiser(&scales, &config.parameters.iter().map(f).collect::<Vec<_>>()))
+    };
+    FeasibleSet::new(bound(|q| q.lower), bound(|q| q.upper), scales.clone(), &config.constraints)
+}
+
 impl StartPlan {
     /// The plan of `config` (its weight as given) with the design of `config.starts` points.
     pub fn new(config: EstimationConfig, weight_choice: Option<WeightChoice>) -> Result<StartPlan, EstimationError> {
@@ -158,12 +167,7 @@ impl StartPlan {
         let lower = scale::to_optimiser(&scales, &natural(|q| q.lower));
         let upper = scale::to_optimiser(&scales, &natural(|q| q.upper));
         let initial = scale::to_optimiser(&scales, &natural(|q| q.initial));
-        let feasible = FeasibleSet::new(
-            DVector::from_column_slice(&lower),
-            DVector::from_column_slice(&upper),
-            scales,
-            &config.constraints,
-        );
+        let feasible = feasible_set(&config);
         let points = drawn_start_points(
             config.design,
             config.starts,

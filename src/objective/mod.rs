@@ -7,6 +7,7 @@
 //! groups by its own noise estimate). The estimator never sees which model it fits: it gets this
 //! as a [`crate::estimate::ResidualModel`].
 
+pub mod inner;
 pub mod likelihood;
 
 use crate::model::Model;
@@ -469,6 +470,8 @@ pub struct ProblemResiduals<'a> {
     /// For a likelihood beyond plain weighted residuals (transformed observables, laplace
     /// noise, sigmas that are model outputs, priors): its form as a sum of squares.
     squares: Option<likelihood::SquaresForm>,
+    /// The estimated sigmas with a closed-form optimum given the other parameters.
+    inner: Vec<inner::InnerSigma>,
 }
 
 /// The warm-up twin integrates at `WARM_UP_FACTOR` times the problem's rtol and atol, but no
@@ -482,19 +485,24 @@ const WARM_UP_RTOL: f64 = 1e-5;
 impl<'a> ProblemResiduals<'a> {
     /// `methods`: the integrator of each experiment.
     pub fn new(problem: &'a Problem, methods: Vec<Method>, differentiation: Differentiation) -> Self {
+        let layout = Layout::new(problem);
+        let slots = slots(problem);
+        let squares = likelihood::SquaresForm::new(problem, &slots);
+        let inner = if squares.is_some() { inner::find(problem, &layout, &slots) } else { Vec::new() };
         ProblemResiduals {
             problem,
-            layout: Layout::new(problem),
+            layout,
             methods,
             options: solver_options(problem),
-            slots: slots(problem),
+            slots,
             differentiation,
             interpolate_stiff: vec![false; problem.experiments.len()],
             work: std::sync::Mutex::new(Stats::default()),
             continuous_adjoints: std::sync::atomic::AtomicUsize::new(0),
             adjoint: false,
             warm_up: None,
-            squares: likelihood::SquaresForm::new(problem, &slots(problem)),
+            squares,
+            inner,
         }
     }
 
@@ -835,11 +843,51 @@ impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
         )
     }
 
+    fn inner_parameters(&self) -> Vec<usize> {
+        self.inner.iter().map(|s| s.param).collect()
+    }
+
+    fn evaluate_inner_optimal(
+        &self,
+        theta: &[f64],
+        bounds: &[(f64, f64)],
+        jacobian: bool,
+    ) -> Result<(Vec<f64>, crate::estimate::Evaluation), crate::estimate::EvaluationError> {
+        let forward = jacobian && self.differentiation == Differentiation::Forward;
+        let mut predictions = self.predictions(theta, forward).map_err(|message| crate::estimate::EvaluationError { message })?;
+        // The inner sigmas move neither states nor observables: the predictions at theta are
+        // those at the optimum but for those sigmas, which are the parameters themselves.
+        let mut at = theta.to_vec();
+        for (sigma, &(lower, upper)) in self.inner.iter().zip(bounds) {
+            let s = inner::optimum(self.problem, &self.slots, &predictions, sigma, lower, upper);
+            at[sigma.param] = s;
+            for &i in &sigma.slots {
+                let slot = &self.slots[i];
+                predictions[slot.experiment].sigmas[slot.observable][slot.sample] = s;
+            }
+        }
+        let e = self.evaluate_predictions(&at, predictions, jacobian)?;
+        Ok((at, e))
+    }
+
     fn evaluate(&self, theta: &[f64], jacobian: bool) -> Result<crate::estimate::Evaluation, crate::estimate::EvaluationError> {
+        let forward = jacobian && self.differentiation == Differentiation::Forward;
+        let predictions = self.predictions(theta, forward).map_err(|message| crate::estimate::EvaluationError { message })?;
+        self.evaluate_predictions(theta, predictions, jacobian)
+    }
+}
+
+impl ProblemResiduals<'_> {
+    /// The residuals (and Jacobian) at `theta` from its `predictions` (with sensitivities
+    /// where the Jacobian is asked of forward differentiation).
+    fn evaluate_predictions(
+        &self,
+        theta: &[f64],
+        predictions: Vec<Prediction>,
+        jacobian: bool,
+    ) -> Result<crate::estimate::Evaluation, crate::estimate::EvaluationError> {
         use nalgebra::{DMatrix, DVector};
         let fail = |message: String| crate::estimate::EvaluationError { message };
-        let forward = jacobian && self.differentiation == Differentiation::Forward;
-        let predictions = self.predictions(theta, forward).map_err(fail)?;
         let r = self.residuals_at(&predictions, theta);
         if self.squares.is_some() {
             if let Some(i) = r.iter().position(|v| !v.is_finite()) {
