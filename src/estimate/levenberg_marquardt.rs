@@ -589,4 +589,29 @@ mod tests {
         assert_eq!(s.steps(), (1, 0));
         assert_eq!(s2.termination(), Some(Termination::GradientTolerance));
     }
+
+    /// r(x) = 1e-7 x - 1: a plateau, whose gradient at x = 0 (2e-7) is below tol (1 + F) for
+    /// the warm-up's tol 1e-6, while the residual lies wholly along the column (cosine 1).
+    /// The scale-free test lets LM go on to the minimum at 1e7.
+    #[test]
+    fn a_plateau_is_no_stationary_point() {
+        struct Plateau;
+        impl Operator for Plateau {
+            type Param = DVector<f64>;
+            type Output = DVector<f64>;
+            fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
+                Ok(DVector::from_element(1, 1e-7 * x[0] - 1.0))
+            }
+        }
+        impl Jacobian for Plateau {
+            type Param = DVector<f64>;
+            type Jacobian = DMatrix<f64>;
+            fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
+                Ok(DMatrix::from_element(1, 1, 1e-7))
+            }
+        }
+        let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-1e8, 1e8)).with_tol_gradient(1e-6).unwrap();
+        let res = Executor::new(Plateau, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
+        assert!((res.state.get_param().unwrap()[0] - 1e7).abs() <= 1e-3, "{:?}", res.state.get_param());
+    }
 }
