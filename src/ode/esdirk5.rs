@@ -135,6 +135,19 @@ const MAX_RATIO: f64 = 5.0;
 const NONFINITE_SHRINK: f64 = 0.25;
 const MAX_NONFINITE: usize = 20;
 
+/// Newton's stopping tolerance kappa, in units of the local error tolerance: RADAU5's
+/// `fnewt = max(10 uround / rtol, min(0.03, rtol^0.5))`, with `rtol^0.5` held at 1e-3 or more.
+/// Newton's error is then at most a thousandth of the admitted local error, where `rtol^0.5`
+/// asked for 1e-4 of it at rtol 1e-8 and 1e-5 at 1e-10: the stage predictors (the previous
+/// step's interpolant, extrapolated) start some 50 to 500 tolerances off, and each decade of
+/// kappa cost about one iteration a stage. On Brannmark_JBC2010 at rtol 1e-8 to 1e-10, kappa
+/// 1e-3 took 18% to 25% fewer evaluations of f than rtol^0.5 with the observables' error no
+/// larger, and 1e-5 to 1e-8 none smaller (the error there is the discretisation's); 1e-2 and
+/// 0.03 doubled and septupled the error at rtol 1e-8. The floor keeps the test above roundoff.
+fn newton_tolerance(rtol: f64) -> f64 {
+    (10.0 * f64::EPSILON / rtol).max(0.03f64.min(rtol.sqrt().max(1e-3)))
+}
+
 /// How an attempted step ended before its error test.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Attempt {
@@ -214,9 +227,7 @@ impl Stepper {
             len,
             rtol,
             atol: options.atol,
-            // RADAU5: fnewt = max(10 uround / rtol, min(0.03, rtol^0.5)). Newton errors stay a
-            // small fraction of the local error; the floor keeps the test above roundoff.
-            kappa: (10.0 * f64::EPSILON / rtol).max(0.03f64.min(rtol.sqrt())),
+            kappa: newton_tolerance(rtol),
             k: vec![0.0; STAGES * len],
             base: vec![0.0; len],
             y_new: vec![0.0; len],
