@@ -144,8 +144,15 @@ const MAX_NONFINITE: usize = 20;
 /// 1e-3 took 18% to 25% fewer evaluations of f than rtol^0.5 with the observables' error no
 /// larger, and 1e-5 to 1e-8 none smaller (the error there is the discretisation's); 1e-2 and
 /// 0.03 doubled and septupled the error at rtol 1e-8. The floor keeps the test above roundoff.
-fn newton_tolerance(rtol: f64) -> f64 {
-    (10.0 * f64::EPSILON / rtol).max(0.03f64.min(rtol.sqrt().max(1e-3)))
+///
+/// With sensitivities (`sensitivities`) RADAU5's rule stands: their stage equations are solved
+/// at the Newton iterate, so a looser Newton leaves them further from the derivative of the
+/// states computed, and a fit's Jacobian then disagrees with its objective. Boehm_JProteomeRes2014's
+/// 20-start fit (every LM evaluation with sensitivities) took 599 LM iterations and 101251 steps
+/// with the held kappa against 551 and 69319 with RADAU5's, 2.1-2.4 s of CPU against 1.5 s.
+fn newton_tolerance(rtol: f64, sensitivities: bool) -> f64 {
+    let kappa = if sensitivities { rtol.sqrt() } else { rtol.sqrt().max(1e-3) };
+    (10.0 * f64::EPSILON / rtol).max(0.03f64.min(kappa))
 }
 
 /// How an attempted step ended before its error test.
@@ -227,7 +234,7 @@ impl Stepper {
             len,
             rtol,
             atol: options.atol,
-            kappa: newton_tolerance(rtol),
+            kappa: newton_tolerance(rtol, m > 0),
             k: vec![0.0; STAGES * len],
             base: vec![0.0; len],
             y_new: vec![0.0; len],
