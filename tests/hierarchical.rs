@@ -122,3 +122,27 @@ fn hierarchical_and_joint_fits_reach_the_same_optimum() {
         joint.counters.iterations
     );
 }
+
+/// Boehm with only its sigmas estimated: nothing is left for LM to iterate on once they are
+/// taken out, so the fit iterates on them jointly and ends at their closed form. LM stops at a
+/// relative objective change of 1e-10 of F (about 5e3), so F ends within about 1e-6 of its
+/// minimum; with F'' = 4 n / s^2 in each sigma (n = 16 cells) that is sqrt(1e-6 / 64) ~ 1.3e-4
+/// of s, and 1e-3 allows several such steps.
+#[test]
+fn a_fit_of_the_sigmas_alone_ends_at_their_closed_form() {
+    let mut problem = load("Boehm_JProteomeRes2014");
+    for q in problem.parameters.iter_mut().filter(|q| q.estimate && !q.name.starts_with("sd_")) {
+        q.estimate = false;
+    }
+    let (model, _, _) = ident::fit::residuals(&problem, Differentiation::Forward).unwrap();
+    assert_eq!(model.inner_parameters(), vec![0, 1, 2]);
+    let config = ident::fit::configuration(&problem, &model, 1, 1).unwrap();
+    let fit = estimate::estimate(&model, &config, &|_: usize| {}).unwrap();
+    let estimated = problem.estimated();
+    let bounds: Vec<(f64, f64)> = estimated.iter().map(|q| (q.lower.unwrap(), q.upper.unwrap())).collect();
+    let start: Vec<f64> = estimated.iter().map(|q| q.initial).collect();
+    let (closed, _) = model.evaluate_inner_optimal(&start, &bounds, false).unwrap();
+    for (j, (&a, &b)) in fit.best.p.iter().zip(&closed).enumerate() {
+        assert!((a - b).abs() <= 1e-3 * b, "{}: {a} vs {b}", estimated[j].name);
+    }
+}

@@ -42,10 +42,11 @@ impl Split {
             && config.regularization.is_none()
             && !super::local_fit::noise_estimated(config)
             && config.constraints.iter().all(|c| inner.iter().all(|&j| c.coefficients[j] == 0.0));
-        if inner.is_empty() || !plain {
+        let outer: Vec<usize> = (0..config.parameters.len()).filter(|j| !inner.contains(j)).collect();
+        // With nothing outer the closed form alone is the fit; the joint iteration finds it too.
+        if inner.is_empty() || outer.is_empty() || !plain {
             return None;
         }
-        let outer = (0..config.parameters.len()).filter(|j| !inner.contains(j)).collect();
         Some(Split { inner, outer })
     }
 
