@@ -130,7 +130,8 @@ pub fn optimum(problem: &Problem, slots: &[Slot], predictions: &[Prediction], in
     if s.is_nan() {
         return s;
     }
-    s.clamp(lower, upper)
+    // max/min rather than clamp: an unbounded side is +-inf, and no bound pair can panic here.
+    s.max(lower).min(upper)
 }
 
 /// The positive root of n s^2 - a s - b = 0: where dF/ds = 0 (see the module documentation).

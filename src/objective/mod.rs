@@ -485,10 +485,15 @@ const WARM_UP_RTOL: f64 = 1e-5;
 impl<'a> ProblemResiduals<'a> {
     /// `methods`: the integrator of each experiment.
     pub fn new(problem: &'a Problem, methods: Vec<Method>, differentiation: Differentiation) -> Self {
+        Self::with_inner(problem, methods, differentiation, None)
+    }
+
+    /// As [`ProblemResiduals::new`], with the inner sigmas when already found for `problem`.
+    fn with_inner(problem: &'a Problem, methods: Vec<Method>, differentiation: Differentiation, inner: Option<Vec<inner::InnerSigma>>) -> Self {
         let layout = Layout::new(problem);
         let slots = slots(problem);
         let squares = likelihood::SquaresForm::new(problem, &slots);
-        let inner = if squares.is_some() { inner::find(problem, &layout, &slots) } else { Vec::new() };
+        let inner = inner.unwrap_or_else(|| if squares.is_some() { inner::find(problem, &layout, &slots) } else { Vec::new() });
         ProblemResiduals {
             problem,
             layout,
@@ -527,7 +532,7 @@ impl<'a> ProblemResiduals<'a> {
         let rtol = (WARM_UP_FACTOR * self.options.rtol).min(WARM_UP_RTOL);
         if rtol > self.options.rtol {
             let factor = rtol / self.options.rtol;
-            let mut twin = ProblemResiduals::new(self.problem, self.methods.clone(), self.differentiation)
+            let mut twin = ProblemResiduals::with_inner(self.problem, self.methods.clone(), self.differentiation, Some(self.inner.clone()))
                 .interpolating_stiff(self.interpolate_stiff.clone())
                 .with_adjoint(self.adjoint);
             twin.options = SolverOptions { rtol, atol: self.options.atol * factor, ..self.options };
