@@ -513,7 +513,7 @@ mod tests {
             let n = self.data.len();
             let r = DVector::from_fn(n, |i, _| p[0] + p[1] * t(i) - self.data[i]);
             let j = jacobian.then(|| DMatrix::from_fn(n, 2, |i, k| if k == 0 { 1.0 } else { t(i) }));
-            Ok(Evaluation { residuals: r, jacobian: j })
+            Ok(Evaluation { residuals: r, jacobian: j, profiled: Vec::new() })
         }
     }
 

@@ -9,7 +9,9 @@
 //! exact in theta for lin parameters and linearised for log parameters; a log parameter's step is
 //! also limited to one decade either way (`LOG_STEP_LIMIT`). In clarabel's form
 //! (min x'Px/2 + q'x s.t. A x + s = b, s >= 0) P = J'J + lambda D^2 and q = J'r (half the
-//! objective, same minimiser).
+//! objective, same minimiser). Where the caller knows second-order terms Gauss-Newton leaves out
+//! (S, symmetric), the model is |J d + r|^2 + d'S d and P = J'J + S + lambda D^2; the step is
+//! refused when that is not positive definite, which a larger lambda mends.
 //!
 //! Iterates stay feasible: bounds exactly (clamped), constraints to 1e-9. An interior-point
 //! solution sits a little inside the active constraints (DEPENDENCIES.md: about 6e-7 even with the
@@ -154,16 +156,21 @@ impl FeasibleSet {
     }
 
     /// The LM step from a feasible theta for the (already weighted) Jacobian `j`, residuals `r`,
+    /// the second-order term `second_order` added to J'J (see the module documentation),
     /// scaling `d_scale` (Moré's D) and damping `lambda`; returns the new, feasible iterate.
     pub fn step(
         &self,
         theta: &DVector<f64>,
         j: &DMatrix<f64>,
         r: &DVector<f64>,
+        second_order: Option<&DMatrix<f64>>,
         d_scale: &DVector<f64>,
         lambda: f64,
     ) -> Result<DVector<f64>, BoundedStepError> {
         let mut h = j.tr_mul(j);
+        if let Some(s) = second_order {
+            h += s;
+        }
         for k in 0..self.dim() {
             h[(k, k)] += lambda * d_scale[k] * d_scale[k];
         }
@@ -506,7 +513,7 @@ mod tests {
         let theta = DVector::zeros(2);
         let j = DMatrix::from_diagonal_element(2, 2, 100.0);
         let r = DVector::from_element(2, -400.0);
-        let next = f.step(&theta, &j, &r, &DVector::from_element(2, 100.0), 1e-12).unwrap();
+        let next = f.step(&theta, &j, &r, None, &DVector::from_element(2, 100.0), 1e-12).unwrap();
         assert!((next[0] - 1.0).abs() < 1e-9 && (next[1] - 4.0).abs() < 1e-6, "{next}");
     }
 
@@ -539,7 +546,7 @@ mod tests {
         let j = DMatrix::from_row_slice(2, 2, &[p1 * std::f64::consts::LN_10, 0.0, 0.0, 1.0]);
         let r = DVector::from_vec(vec![2.0, 2.0]);
         let next = f
-            .step(&theta, &j, &r, &DVector::from_element(2, 1.0), 1e-3)
+            .step(&theta, &j, &r, None, &DVector::from_element(2, 1.0), 1e-3)
             .unwrap();
         let lhs = f.constraint_lhs(&next)[0];
         assert!(lhs >= -1e-9, "lhs {lhs}");

@@ -150,7 +150,7 @@ impl ResidualModel for OuterModel<'_> {
     fn evaluate(&self, p: &[f64], jacobian: bool) -> Result<Evaluation, EvaluationError> {
         let (at, e) = self.full.evaluate_inner_optimal(&self.full_point(p), &self.bounds, jacobian)?;
         let outer_jacobian = e.jacobian.as_ref().map(|j| j.select_columns(&self.split.outer));
-        let residuals = e.residuals.clone();
+        let (residuals, profiled) = (e.residuals.clone(), e.profiled.clone());
         if e.jacobian.is_some() {
             let mut recent = self.recent.lock().unwrap_or_else(|e| e.into_inner());
             if recent.len() == KEPT {
@@ -158,7 +158,7 @@ impl ResidualModel for OuterModel<'_> {
             }
             recent.push_back((p.to_vec(), at, e));
         }
-        Ok(Evaluation { residuals, jacobian: outer_jacobian })
+        Ok(Evaluation { residuals, jacobian: outer_jacobian, profiled })
     }
 }
 

@@ -30,11 +30,29 @@
 //! point whose residuals cannot be evaluated (the problem returns Err, e.g. a failed integration)
 //! is a rejected step, not a failure.
 //!
+//! ## Profiled noise scales
+//!
+//! A problem may set some noise sigmas to their optimum at every evaluation (`hierarchical`):
+//! the rows r_i = u_i / s of such a sigma's cells then have s = sqrt(sum u^2 / n) from the same
+//! u, and with the error-model rows that group's share of F is n ln(sum u^2) + const. Its
+//! gradient is J'r, but its Gauss-Newton Hessian is 2 (J_g'J_g - (2/n) v v'), v = J_g' r_g:
+//! the rank-one term is the Schur complement of the sigma in the joint problem (curvature
+//! 2n/s^2, coupling -2v/s, both exact), and J'J alone leaves it out. Left out, each group whose
+//! own gradient v stays nonzero at the optimum (every group but the only one) costs a linear
+//! rate there: Boehm_JProteomeRes2014's three sigmas took about 16 full-accuracy iterations a
+//! start at an actual-to-predicted reduction of 0.4-0.7, and far from it, where ln is concave,
+//! J'J's model predicted a half to an eighth of the reductions the steps made. The problem
+//! names the groups ([`ProfiledScales`]) and the step's model takes the term (`bounded_step`'s
+//! second-order S). Where the term makes the model indefinite (a misfit the model can mostly
+//! remove: along such directions the profiled objective is concave), lambda is raised at once
+//! to make the damped matrix positive definite (`definite_damping`).
+//!
 //! ## Requirements on the optimization problem
 //!
-//! The problem implements [`Operator`] (theta -> weighted residuals) and [`Jacobian`]
-//! (theta -> their Jacobian) over nalgebra's `DVector<f64>` / `DMatrix<f64>`. The initial
-//! parameter vector must be feasible (see `FeasibleSet::project`).
+//! The problem implements [`Operator`] (theta -> weighted residuals), [`Jacobian`]
+//! (theta -> their Jacobian) over nalgebra's `DVector<f64>` / `DMatrix<f64>`, and
+//! [`ProfiledScales`] (by default: none). The initial parameter vector must be feasible (see
+//! `FeasibleSet::project`).
 //!
 //! ## Stopping
 //!
@@ -43,7 +61,10 @@
 //! each column of J (MINPACK's gtol test), blind to the objective's scale. A test against
 //! tol_g (1 + F) stopped starts on a plateau at once (columns of norm 1e-7 give a gradient as
 //! small whatever the misfit). Step: |d| <= tol_x (|theta| + tol_x). Objective: an accepted step whose
-//! actual and predicted reductions are both <= tol_f F (MINPACK's ftol test). Damping limit: lambda
+//! actual and predicted reductions are both <= tol_f F and whose gain ratio is at most 2
+//! (MINPACK's ftol test, all three conditions: a step on a plateau that gains a hundred times
+//! its tiny prediction is no sign of convergence, and ended the warm-up of 9 of
+//! Boehm_JProteomeRes2014's 20 starts at their first step). Damping limit: lambda
 //! above 1e16 (no reduction possible at machine precision). The reason is kept in [`Termination`].
 //!
 //! ## References
@@ -86,6 +107,46 @@ impl Termination {
     }
 }
 
+/// Groups of residual rows whose common noise scale the problem sets to its optimum at every
+/// evaluation (see the module documentation).
+pub trait ProfiledScales {
+    /// The groups at theta, the point of the latest Jacobian; none by default.
+    fn profiled_groups(&self, _theta: &DVector<f64>) -> Vec<Vec<usize>> {
+        Vec::new()
+    }
+}
+
+/// The second-order term of profiled groups in F's model (units of F / 2, as J'J):
+/// -sum (2 / n) v v', v = J_g' r_g over each group's rows (see the module documentation).
+fn profiled_term(groups: &[Vec<usize>], j: &DMatrix<f64>, r: &DVector<f64>) -> Option<DMatrix<f64>> {
+    let groups: Vec<&Vec<usize>> = groups.iter().filter(|g| !g.is_empty()).collect();
+    if groups.is_empty() {
+        return None;
+    }
+    let m = j.ncols();
+    let mut s = DMatrix::zeros(m, m);
+    for g in groups {
+        let mut v = DVector::zeros(m);
+        for &i in g {
+            v.axpy(r[i], &j.row(i).transpose(), 1.0);
+        }
+        s.ger(-2.0 / g.len() as f64, &v, &v, 1.0);
+    }
+    Some(s)
+}
+
+/// The damping that makes J'J + S + lambda D^2 positive definite with room: twice the most
+/// negative eigenvalue of D^-1 (J'J + S) D^-1, 0 when there is none. Where the misfit is mostly
+/// one the model can remove, a profiled group's term outweighs its J'J (the profiled objective is
+/// concave there along those directions); raising lambda by rejected steps would double nu each
+/// time and leave the damping far above what the next steps need.
+fn definite_damping(j: &DMatrix<f64>, s: &DMatrix<f64>, d_scale: &DVector<f64>) -> f64 {
+    let m = j.ncols();
+    let h = j.tr_mul(j) + s;
+    let scaled = DMatrix::from_fn(m, m, |a, b| h[(a, b)] / (d_scale[a] * d_scale[b]));
+    (-2.0 * scaled.symmetric_eigenvalues().min()).max(0.0)
+}
+
 /// Damping above this (relative to diag(J'J)/D^2, which Moré's D keeps near 1) means steps too
 /// short to change theta in double precision.
 const LAMBDA_LIMIT: f64 = 1e16;
@@ -102,6 +163,8 @@ pub struct LevenbergMarquardt {
     lambda: f64,
     nu: f64,
     d_scale: DVector<f64>,
+    /// The profiled groups' term at the current iterate, in the weighted rows' units.
+    second_order: Option<DMatrix<f64>>,
     stop: Option<Termination>,
     accepted: usize,
     rejected: usize,
@@ -122,6 +185,7 @@ impl LevenbergMarquardt {
             lambda: 0.0,
             nu: 2.0,
             d_scale: DVector::from_element(n, 1.0),
+            second_order: None,
             stop: None,
             accepted: 0,
             rejected: 0,
@@ -259,7 +323,8 @@ struct Trial {
 impl<O> Solver<O, LmState> for LevenbergMarquardt
 where
     O: Operator<Param = DVector<f64>, Output = DVector<f64>>
-        + Jacobian<Param = DVector<f64>, Jacobian = DMatrix<f64>>,
+        + Jacobian<Param = DVector<f64>, Jacobian = DMatrix<f64>>
+        + ProfiledScales,
 {
     fn name(&self) -> &str {
         "Levenberg-Marquardt (bounded, Moré scaling, Nielsen damping)"
@@ -281,7 +346,8 @@ where
         let r = problem.apply(&theta)?;
         let j = problem.jacobian(&theta)?;
         self.d_scale = Self::initial_scaling(&j);
-        let (jw, _) = self.weighted(&j, &r);
+        let (jw, rw) = self.weighted(&j, &r);
+        self.second_order = self.profiled(problem, &theta, &jw, &rw)?;
         let diag_max = (0..theta.len())
             .map(|k| jw.column(k).norm_squared() / (self.d_scale[k] * self.d_scale[k]))
             .fold(0.0, f64::max);
@@ -328,10 +394,14 @@ where
         };
         self.accepted += 1;
         self.update_scaling(&j);
+        let (jw, rw) = self.weighted(&j, &trial.residuals);
+        self.second_order = self.profiled(problem, &trial.theta, &jw, &rw)?;
         self.lambda *= (1.0 - (2.0 * trial.rho - 1.0).powi(3)).max(1.0 / 3.0);
         self.nu = 2.0;
         let reduction = cost - trial.cost;
-        if reduction <= self.tol_objective * cost && trial.predicted <= self.tol_objective * cost {
+        // MINPACK's third condition, rho <= 2: a step that gained far more than its model
+        // predicted says the model is poor there, not that the objective has levelled off.
+        if reduction <= self.tol_objective * cost && trial.predicted <= self.tol_objective * cost && trial.rho <= 2.0 {
             self.stop = Some(Termination::ObjectiveTolerance);
         }
         let g = self.gradient(&j, &trial.residuals);
@@ -363,6 +433,22 @@ where
 }
 
 impl LevenbergMarquardt {
+    /// The profiled groups' term at theta for its weighted Jacobian and residuals; only for the
+    /// l2 loss, whose rows are the u / s the term assumes.
+    fn profiled<O: ProfiledScales>(
+        &self,
+        problem: &mut Problem<O>,
+        theta: &DVector<f64>,
+        jw: &DMatrix<f64>,
+        rw: &DVector<f64>,
+    ) -> Result<Option<DMatrix<f64>>, Error> {
+        if self.loss != Loss::L2 {
+            return Ok(None);
+        }
+        let groups = problem.problem("profiled_groups_count", |o| Ok(o.profiled_groups(theta)))?;
+        Ok(profiled_term(&groups, jw, rw))
+    }
+
     /// Computes the bounded step and evaluates the trial point. None: the step was rejected
     /// (failed QP or failed evaluation) or was below the step tolerance (then `stop` is set).
     fn trial<O>(
@@ -382,9 +468,12 @@ impl LevenbergMarquardt {
             .get_jacobian()
             .ok_or_else(|| Error::msg("LM: `jacobian` not set"))?;
         let (jw, rw) = self.weighted(j, r);
+        if let Some(s) = &self.second_order {
+            self.lambda = self.lambda.max(definite_damping(&jw, s, &self.d_scale));
+        }
         let Ok(next) = self
             .feasible
-            .step(theta, &jw, &rw, &self.d_scale, self.lambda)
+            .step(theta, &jw, &rw, self.second_order.as_ref(), &self.d_scale, self.lambda)
         else {
             self.reject();
             return Ok(None);
@@ -394,8 +483,9 @@ impl LevenbergMarquardt {
             self.stop = Some(Termination::StepTolerance);
             return Ok(None);
         }
-        // L(0) - L(d) = |r~|^2 - |J~ d + r~|^2 (F is measured in the same units as L).
-        let predicted = rw.norm_squared() - (&jw * &d + &rw).norm_squared();
+        // L(0) - L(d) = |r~|^2 - |J~ d + r~|^2 - d'S d (F is measured in the same units as L).
+        let curvature = self.second_order.as_ref().map_or(0.0, |s| d.dot(&(s * &d)));
+        let predicted = rw.norm_squared() - (&jw * &d + &rw).norm_squared() - curvature;
         let residuals = match problem.apply(&next) {
             Ok(v) => v,
             Err(_) => {
@@ -456,6 +546,8 @@ mod tests {
             Ok(DMatrix::from_element(1, 1, 1.0))
         }
     }
+
+    impl ProfiledScales for Line {}
 
     fn run(lm: LevenbergMarquardt, problem: Line, iters: u64) -> (f64, LevenbergMarquardt) {
         let res = Executor::new(problem, lm)
@@ -590,6 +682,49 @@ mod tests {
         assert_eq!(s2.termination(), Some(Termination::GradientTolerance));
     }
 
+    /// For u linear in theta (u = A theta - y) Gauss-Newton neglects nothing, so J'J + S of two
+    /// profiled groups must equal the Hessian of the profiled objective
+    /// Phi = sum_g (n_g / 2) ln(sum u_g^2) (F / 2 up to a constant), here by central differences
+    /// (step 1e-4, error O(h^2) ~ 1e-8 of Phi's curvature, rounding 1e-16 Phi / h^2 ~ 1e-8).
+    #[test]
+    fn profiled_term_completes_the_profiled_hessian() {
+        let a = DMatrix::from_row_slice(5, 2, &[1.0, 0.3, 0.5, -1.2, 2.0, 0.1, -0.7, 0.9, 0.2, 1.5]);
+        let y = DVector::from_column_slice(&[0.4, -1.1, 2.3, 0.6, 1.9]);
+        let groups = vec![vec![0, 1, 2], vec![3, 4]];
+        let phi = |theta: &DVector<f64>| {
+            let u = &a * theta - &y;
+            groups.iter().map(|g| 0.5 * g.len() as f64 * g.iter().map(|&i| u[i] * u[i]).sum::<f64>().ln()).sum::<f64>()
+        };
+        let theta = DVector::from_column_slice(&[0.8, -0.3]);
+        // The rows LM sees: r = u / s_g, J = A / s_g, s_g = sqrt(sum u_g^2 / n_g).
+        let u = &a * &theta - &y;
+        let mut r = u.clone();
+        let mut j = a.clone();
+        for g in &groups {
+            let s = (g.iter().map(|&i| u[i] * u[i]).sum::<f64>() / g.len() as f64).sqrt();
+            for &i in g {
+                r[i] /= s;
+                j.row_mut(i).scale_mut(1.0 / s);
+            }
+        }
+        let model = j.tr_mul(&j) + profiled_term(&groups, &j, &r).unwrap();
+        let h = 1e-4;
+        for k in 0..2 {
+            for l in 0..2 {
+                let at = |dk: f64, dl: f64| {
+                    let mut t = theta.clone();
+                    t[k] += dk;
+                    t[l] += dl;
+                    phi(&t)
+                };
+                let fd = (at(h, h) - at(h, -h) - at(-h, h) + at(-h, -h)) / (4.0 * h * h);
+                assert!((model[(k, l)] - fd).abs() <= 1e-6 * model.norm(), "({k}, {l}): {} vs {fd}", model[(k, l)]);
+            }
+        }
+        // And J'J alone is off by the term (so the test can tell).
+        assert!((j.tr_mul(&j) - &model).norm() > 1e-2 * model.norm());
+    }
+
     /// r(x) = 1e-7 x - 1: a plateau, whose gradient at x = 0 (2e-7) is below tol (1 + F) for
     /// the warm-up's tol 1e-6, while the residual lies wholly along the column (cosine 1).
     /// The scale-free test lets LM go on to the minimum at 1e7.
@@ -610,6 +745,7 @@ mod tests {
                 Ok(DMatrix::from_element(1, 1, 1e-7))
             }
         }
+        impl ProfiledScales for Plateau {}
         let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-1e8, 1e8)).with_tol_gradient(1e-6).unwrap();
         let res = Executor::new(Plateau, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
         assert!((res.state.get_param().unwrap()[0] - 1e7).abs() <= 1e-3, "{:?}", res.state.get_param());

@@ -14,7 +14,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::bounded_step::FeasibleSet;
 use super::hierarchical;
-use super::levenberg_marquardt::{LevenbergMarquardt, LmState, Termination};
+use super::levenberg_marquardt::{LevenbergMarquardt, LmState, ProfiledScales, Termination};
 use super::{lbfgs, robust, scale, Counters, EstimationConfig, Evaluation, EvaluationError, LocalFit, Loss, Method, Regularization, ResidualModel, Scale, WARM_UP_TOLERANCES};
 /// Relative change of the noise scales between alternation rounds that ends the alternation.
 const NOISE_TOLERANCE: f64 = 1e-9;
@@ -39,6 +39,8 @@ struct WeightedResiduals<'a> {
     regularization: Option<&'a Regularization>,
     /// The Jacobian (natural units) computed with the latest residuals, and where.
     jacobian_cache: std::sync::Mutex<Option<(DVector<f64>, DMatrix<f64>)>>,
+    /// The profiled row groups of the latest evaluation with a Jacobian, and where.
+    profiled: std::sync::Mutex<Option<(DVector<f64>, Vec<Vec<usize>>)>>,
 }
 
 impl WeightedResiduals<'_> {
@@ -63,6 +65,9 @@ impl WeightedResiduals<'_> {
             return Err(argmin::core::Error::msg(format!(
                 "residual {i} is not finite at p = {p:?}"
             )));
+        }
+        if e.jacobian.is_some() {
+            *self.profiled.lock().unwrap_or_else(|p| p.into_inner()) = Some((theta.clone(), e.profiled.clone()));
         }
         Ok(e)
     }
@@ -123,6 +128,20 @@ impl Jacobian for WeightedResiduals<'_> {
                 both
             }
         })
+    }
+}
+
+impl ProfiledScales for WeightedResiduals<'_> {
+    /// The model's groups, while its rows reach LM as they are: a noise scale's divisor or a
+    /// penalty's rows would change what the rows are.
+    fn profiled_groups(&self, theta: &DVector<f64>) -> Vec<Vec<usize>> {
+        if self.regularization.is_some() || self.divisor.iter().any(|&d| d != 1.0) {
+            return Vec::new();
+        }
+        match &*self.profiled.lock().unwrap_or_else(|p| p.into_inner()) {
+            Some((at, groups)) if at == theta => groups.clone(),
+            _ => Vec::new(),
+        }
     }
 }
 
@@ -400,6 +419,7 @@ fn local_fit_lm(
         divisor: vec![1.0; n],
         regularization: config.regularization.as_ref(),
         jacobian_cache: std::sync::Mutex::new(None),
+        profiled: std::sync::Mutex::new(None),
     };
     let mut counters = Counters::default();
     if !estimated.is_empty() {

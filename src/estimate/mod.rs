@@ -135,6 +135,10 @@ impl Method {
 pub struct Evaluation {
     pub residuals: DVector<f64>,
     pub jacobian: Option<DMatrix<f64>>,
+    /// Groups of residual rows whose noise scale this evaluation set to its optimum from their
+    /// own values ([`ResidualModel::evaluate_inner_optimal`]; `levenberg_marquardt`'s profiled
+    /// scales); empty otherwise.
+    pub profiled: Vec<Vec<usize>>,
 }
 
 /// A failed evaluation (e.g. an integration failure), reported as a value.
@@ -638,6 +642,7 @@ mod tests {
             Ok(Evaluation {
                 residuals: DVector::from_vec(r),
                 jacobian: jacobian.then_some(j),
+                profiled: Vec::new(),
             })
         }
     }

@@ -342,7 +342,7 @@ impl ResidualModel for HeldParameter<'_> {
             let keep: Vec<usize> = (0..j.ncols()).filter(|&c| c != self.k).collect();
             DMatrix::from_fn(j.nrows(), keep.len(), |r, c| j[(r, keep[c])])
         });
-        Ok(Evaluation { residuals: DVector::from_column_slice(e.residuals.as_slice()), jacobian })
+        Ok(Evaluation { residuals: DVector::from_column_slice(e.residuals.as_slice()), jacobian, profiled: Vec::new() })
     }
 
     fn jacobian_with_residuals(&self) -> bool {
@@ -377,7 +377,7 @@ mod tests {
         }
         fn evaluate(&self, p: &[f64], jacobian: bool) -> Result<Evaluation, EvaluationError> {
             let (r, j) = (self.f)(p);
-            Ok(Evaluation { residuals: DVector::from_vec(r), jacobian: jacobian.then_some(j) })
+            Ok(Evaluation { residuals: DVector::from_vec(r), jacobian: jacobian.then_some(j), profiled: Vec::new() })
         }
     }
 

@@ -134,6 +134,14 @@ pub fn optimum(problem: &Problem, slots: &[Slot], predictions: &[Prediction], in
     s.max(lower).min(upper)
 }
 
+/// Whether every cell of `inner` is normal (its optimum then sqrt(sum u^2 / n)).
+pub fn all_normal(problem: &Problem, slots: &[Slot], inner: &InnerSigma) -> bool {
+    inner.slots.iter().all(|&i| {
+        let s = &slots[i];
+        problem.experiments[s.experiment].observables[s.observable].distribution == Distribution::Normal
+    })
+}
+
 /// The positive root of n s^2 - a s - b = 0: where dF/ds = 0 (see the module documentation).
 fn root(a: f64, b: f64, n: f64) -> f64 {
     (a + (a * a + 4.0 * n * b).sqrt()) / (2.0 * n)

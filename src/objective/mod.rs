@@ -863,6 +863,7 @@ impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
         // The inner sigmas move neither states nor observables: the predictions at theta are
         // those at the optimum but for those sigmas, which are the parameters themselves.
         let mut at = theta.to_vec();
+        let mut profiled = Vec::new();
         for (sigma, &(lower, upper)) in self.inner.iter().zip(bounds) {
             let s = inner::optimum(self.problem, &self.slots, &predictions, sigma, lower, upper);
             at[sigma.param] = s;
@@ -870,8 +871,14 @@ impl crate::estimate::ResidualModel for ProblemResiduals<'_> {
                 let slot = &self.slots[i];
                 predictions[slot.experiment].sigmas[slot.observable][slot.sample] = s;
             }
+            // The residuals of normal cells are then u / sqrt(sum u^2 / n) (laplace cells' and a
+            // sigma held at a bound are not of that form).
+            if s > lower && s < upper && inner::all_normal(self.problem, &self.slots, sigma) {
+                profiled.push(sigma.slots.clone());
+            }
         }
-        let e = self.evaluate_predictions(&at, predictions, jacobian)?;
+        let mut e = self.evaluate_predictions(&at, predictions, jacobian)?;
+        e.profiled = profiled;
         Ok((at, e))
     }
 
@@ -926,6 +933,6 @@ impl ProblemResiduals<'_> {
                 Some(j)
             }
         };
-        Ok(crate::estimate::Evaluation { residuals: DVector::from_vec(r), jacobian: j })
+        Ok(crate::estimate::Evaluation { residuals: DVector::from_vec(r), jacobian: j, profiled: Vec::new() })
     }
 }
