@@ -146,3 +146,28 @@ fn a_fit_of_the_sigmas_alone_ends_at_their_closed_form() {
         assert!((a - b).abs() <= 1e-3 * b, "{}: {a} vs {b}", estimated[j].name);
     }
 }
+
+/// An evaluation at the inner optimum names, for LM's model of the profiled curvature, the rows
+/// of every sigma it set inside its bounds: Boehm's three sigmas, 16 normal cells each, the
+/// rows of one observable apiece. A sigma held at a bound (here a box of one value, far from
+/// its optimum) is a fixed sigma there, and its rows are not named.
+#[test]
+fn evaluations_name_the_rows_of_the_sigmas_set_inside_their_bounds() {
+    let problem = load("Boehm_JProteomeRes2014");
+    let (model, _, _) = ident::fit::residuals(&problem, Differentiation::Forward).unwrap();
+    let estimated = problem.estimated();
+    let start: Vec<f64> = estimated.iter().map(|q| q.initial).collect();
+    let mut bounds: Vec<(f64, f64)> =
+        model.inner_parameters().iter().map(|&j| (estimated[j].lower.unwrap(), estimated[j].upper.unwrap())).collect();
+    let (_, e) = model.evaluate_inner_optimal(&start, &bounds, true).unwrap();
+    assert_eq!(e.profiled.len(), 3);
+    let mut rows: Vec<usize> = e.profiled.concat();
+    rows.sort_unstable();
+    rows.dedup();
+    assert_eq!(rows.len(), 48, "the groups are disjoint and cover every cell");
+    assert!(e.profiled.iter().all(|g| g.len() == 16));
+    bounds[1] = (1e3, 1e3);
+    let (at, e) = model.evaluate_inner_optimal(&start, &bounds, false).unwrap();
+    assert_eq!(at[model.inner_parameters()[1]], 1e3);
+    assert_eq!(e.profiled.len(), 2);
+}

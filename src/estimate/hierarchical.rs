@@ -6,7 +6,10 @@
 //! parameters is the partial one at the inner optimum (the inner gradient is zero there, or
 //! the inner parameter sits at a bound), so its Jacobian is the model's with the inner columns
 //! left out. Gauss-Newton, which gives a sigma only half its curvature, then never iterates on
-//! the sigmas.
+//! the sigmas. What the profiling adds to the outer parameters' curvature (a rank-one term per
+//! sigma, the sigma's Schur complement) is not in that Jacobian's J'J: each evaluation names the
+//! rows of the sigmas it set inside their bounds ([`Evaluation::profiled`]) and LM's model
+//! takes the term (`levenberg_marquardt`, "Profiled noise scales").
 //!
 //! A start's fit is stated in every parameter again at its end point, from the evaluation
 //! there: nothing after a local fit (the merge of starts, the statistics, a shard file) knows
