@@ -164,6 +164,18 @@ impl Sparsity {
     }
 }
 
+/// What the Jacobians cost, in directional derivatives (forward sweeps) of f: f_x alone, f_p
+/// alone, and both together. A model whose columns share no rows seeds them together
+/// (Curtis-Powell-Reid), so these can be far below n_states and n_parameters; the integrators
+/// weigh them against the m products of a sensitivity stage.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct JacobianCost {
+    pub x: usize,
+    pub p: usize,
+    /// `[f_x f_p]` in one set of sweeps: at most `x + p`.
+    pub joint: usize,
+}
+
 /// The interface every model offers to the rest of `ident`. Object-safe, so built-in models and
 /// models defined at run time are used alike (`Box<dyn Model>`).
 ///
@@ -193,12 +205,42 @@ pub trait Model: Send + Sync {
         }
     }
 
-    /// The state Jacobian f_x: calls `set(row, col, value)` for every entry inside
-    /// [`Model::sparsity`] (entries outside it are zero).
+    /// The state Jacobian f_x: calls `set(row, col, value)` for entries inside
+    /// [`Model::sparsity`], each at most once; entries not set are zero (a model that knows its
+    /// pattern sets only the entries in it).
     fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64));
 
-    /// The parameter Jacobian f_p: calls `set(row, col, value)` for every entry (col = parameter).
+    /// The parameter Jacobian f_p: calls `set(row, col, value)` (col = parameter) for entries,
+    /// each at most once; entries not set are zero.
     fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64));
+
+    /// f, f_x and f_p at one point, as `rhs`, `jacobian_x` and `jacobian_p` give them: a model
+    /// that colours the columns of `[f_x f_p]` together loads both in
+    /// [`JacobianCost::joint`] sweeps.
+    fn jacobians(
+        &self,
+        t: f64,
+        x: &[f64],
+        p: &[f64],
+        f: &mut [f64],
+        set_x: &mut dyn FnMut(usize, usize, f64),
+        set_p: &mut dyn FnMut(usize, usize, f64),
+    ) {
+        self.rhs(t, x, p, f);
+        self.jacobian_x(t, x, p, set_x);
+        self.jacobian_p(t, x, p, set_p);
+    }
+
+    /// The sweeps each Jacobian costs. The default: the columns of [`Model::sparsity`]'s
+    /// seeding (n dense, the band's width banded) and one per parameter.
+    fn jacobian_cost(&self) -> JacobianCost {
+        let (n, np) = (self.info().n_states(), self.info().n_parameters());
+        let x = match self.sparsity() {
+            Sparsity::Dense => n,
+            Sparsity::Banded { lower, upper } => (lower + upper + 1).min(n),
+        };
+        JacobianCost { x, p: np, joint: x + np }
+    }
 
     /// y = h(t, x, p) for every output (states first).
     fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]);

@@ -25,6 +25,10 @@ pub struct AugmentedSystem<'a> {
     spare_f: Vec<f64>,
     /// The parameter directions `dp_1 .. dp_m` one after another, as `rhs_jvp_many` takes them.
     dp: Vec<f64>,
+    /// The same by parameter: for parameter k, `(j, dp_j[k])` of every direction j that moves
+    /// it, so that a product with f_p skips the zeros (an estimated parameter's direction moves
+    /// the few model parameters it sets).
+    dp_by_parameter: Vec<Vec<(usize, f64)>>,
     /// The moving breakpoints, each with `dtau/dp . dp_j` for every direction j.
     switches: Vec<(f64, Vec<f64>)>,
 }
@@ -38,7 +42,15 @@ impl<'a> AugmentedSystem<'a> {
     pub fn new(model: &'a dyn Model, p: &'a [f64], seeds: Option<&'a SensitivitySeeds>, n: usize) -> Self {
         let m = seeds.map_or(0, |s| s.len());
         let dp = seeds.map_or_else(Vec::new, |s| s.dp.concat());
-        AugmentedSystem { model, p, seeds, n, m, stats: Stats::default(), spare_f: vec![0.0; n], dp, switches: Vec::new() }
+        let mut dp_by_parameter = vec![Vec::new(); p.len()];
+        for (j, dpj) in seeds.map_or(&[][..], |s| &s.dp[..]).iter().enumerate() {
+            for (k, &v) in dpj.iter().enumerate().filter(|(_, v)| **v != 0.0) {
+                if let Some(directions) = dp_by_parameter.get_mut(k) {
+                    directions.push((j, v));
+                }
+            }
+        }
+        AugmentedSystem { model, p, seeds, n, m, stats: Stats::default(), spare_f: vec![0.0; n], dp, dp_by_parameter, switches: Vec::new() }
     }
 
     /// The moving breakpoints of the integration (`switching::switches`): crossing one adds the
@@ -118,5 +130,21 @@ impl<'a> AugmentedSystem<'a> {
         self.model.rhs_jvp_many(t, x, self.p, v, &self.dp, &mut self.spare_f, ds);
         self.stats.jvp_evals += self.m;
         all_finite(ds)
+    }
+
+    /// `out_j = f_p dp_j` for every direction (m blocks of n) from the entries
+    /// `(row, parameter, value)` of f_p, as `NewtonMatrix::load_jacobians` gives them: a small
+    /// sparse product in place of the parameter half of m directional derivatives.
+    pub fn parameter_products(&self, fp: &[(usize, usize, f64)], out: &mut [f64]) {
+        let n = self.n;
+        out.fill(0.0);
+        for &(i, k, v) in fp {
+            if i >= n {
+                continue;
+            }
+            for &(j, d) in self.dp_by_parameter.get(k).map_or(&[][..], |d| &d[..]) {
+                out[j * n + i] += v * d;
+            }
+        }
     }
 }

@@ -21,12 +21,18 @@
 //!   Serban & Hindmarsh 2005): once a stage's Newton has converged, that stage's linear
 //!   sensitivity equation `W = base_S + h gamma (f_x(Z_i) W + f_p dp)` is iterated with the same
 //!   factorisation of M, every direction at once, with exact products from `Model::rhs_jvp_many`.
-//!   Where J costs no more columns (its colours: n dense, the band's width banded) than twice
-//!   the directions, the stage's own `M_i = I - h gamma f_x(t_i, Z_i)` is loaded and factored
+//!   Where J costs no more sweeps of f (`Model::jacobian_cost`: its colours) than twice the
+//!   directions, the stage's own `M_i = I - h gamma f_x(t_i, Z_i)` is loaded and factored
 //!   instead: the stage equation is linear in W, so one corrector iteration with M_i solves it
 //!   exactly, where M of the step's start needed about 3.5 (Brannmark_JBC2010, 14 directions:
 //!   3.5 x 14 products a stage, against one J of 9 columns and 14 products; the break-even is
-//!   near 2.5 times the directions).
+//!   near 2.5 times the directions). That iteration's products `f_x W + f_p DP` repeat what
+//!   J holds already: where f_x and f_p together cost no more sweeps than J and the m products
+//!   (a model that colours their columns, `model::equations::colouring`: a reaction's rate
+//!   reaches few species, a parameter one or two reactions), both are loaded in one set of
+//!   sweeps and `W = M_i^-1 (base_S + h gamma f_p DP)` directly, with no product at all
+//!   (`sensitivity_route`). Brannmark: 12 sweeps for both (f_x in 4 colours of 9 columns, f_p
+//!   in 8 of 21) against 9 + 14, and no corrector iteration.
 //!
 //! Dense output, no step stopping at a sample:
 //! - on a non-stiff step (h |J| <= 1), Hermite interpolation of the values and derivatives at the
@@ -48,7 +54,7 @@ use super::record::StepRecord;
 use super::sample_output::{horner, stage_coefficients, SampleOutput};
 use super::step_size::{initial_step, too_small};
 use super::{FailureReason, SolverOptions};
-use crate::model::Sparsity;
+use crate::model::{JacobianCost, Sparsity};
 
 pub(super) const STAGES: usize = 7;
 
@@ -155,6 +161,37 @@ fn newton_tolerance(rtol: f64, sensitivities: bool) -> f64 {
     (10.0 * f64::EPSILON / rtol).max(0.03f64.min(kappa))
 }
 
+/// How a stage's sensitivities are solved, once its Newton iteration has converged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SensitivityRoute {
+    /// Corrector iterations with the step's M, m directional derivatives each.
+    StepMatrix,
+    /// The stage's own M_i (f_x loaded at the stage): one corrector iteration of m derivatives.
+    StageMatrix,
+    /// M_i with f_p loaded beside it: `W = M_i^-1 (base_S + h gamma f_p DP)`, no derivatives.
+    StageSolve,
+}
+
+/// The cheapest route by sweeps of f a stage (module documentation): the step's M needs about
+/// 3.5 corrector iterations of m derivatives (Brannmark_JBC2010), taken as 3m against the
+/// alternatives' one factorisation more; the stage's M_i costs J's `x` sweeps and m derivatives;
+/// the solve with f_p `joint` sweeps for both Jacobians, and a sparse product with the
+/// directions that costs less than a sweep.
+pub fn sensitivity_route(cost: JacobianCost, m: usize) -> SensitivityRoute {
+    if m == 0 {
+        return SensitivityRoute::StepMatrix;
+    }
+    let step_matrix = 3 * m;
+    let stage_matrix = cost.x + m;
+    if cost.joint <= stage_matrix && cost.joint <= step_matrix {
+        SensitivityRoute::StageSolve
+    } else if stage_matrix <= step_matrix {
+        SensitivityRoute::StageMatrix
+    } else {
+        SensitivityRoute::StepMatrix
+    }
+}
+
 /// How an attempted step ended before its error test.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Attempt {
@@ -173,6 +210,11 @@ pub struct Stepper {
     /// `I - h gamma f_x(t_i, Z_i)` of the current stage, for the sensitivities, where that pays
     /// (see the module documentation).
     stage_matrix: Option<NewtonMatrix>,
+    /// Whether the stage's sensitivities are solved with M_i and f_p loaded beside it, not
+    /// corrected with directional derivatives (see `sensitivity_route`).
+    stage_solve: bool,
+    /// The entries (row, parameter, value) of f_p(t_i, Z_i) for `stage_solve`.
+    fp: Vec<(usize, usize, f64)>,
     n: usize,
     m: usize,
     len: usize,
@@ -218,17 +260,16 @@ fn scaled_sum_of_squares(v: &[f64], weight: &[f64]) -> f64 {
 }
 
 impl Stepper {
-    pub fn new(n: usize, m: usize, sparsity: Sparsity, options: &SolverOptions) -> Stepper {
+    pub fn new(n: usize, m: usize, sparsity: Sparsity, cost: JacobianCost, options: &SolverOptions) -> Stepper {
         let len = n * (1 + m);
         let rtol = options.rtol;
-        let colours = match sparsity {
-            Sparsity::Dense => n,
-            Sparsity::Banded { lower, upper } => (lower + upper + 1).min(n),
-        };
+        let route = sensitivity_route(cost, m);
         Stepper {
             tab: tableau(),
             newton: NewtonMatrix::new(n, sparsity),
-            stage_matrix: (m > 0 && colours <= 2 * m).then(|| NewtonMatrix::new(n, sparsity)),
+            stage_matrix: (route != SensitivityRoute::StepMatrix).then(|| NewtonMatrix::new(n, sparsity)),
+            stage_solve: route == SensitivityRoute::StageSolve,
+            fp: Vec::new(),
             n,
             m,
             len,
@@ -316,8 +357,8 @@ impl Stepper {
                 *d = bi + hg * gi - ui;
             }
             let mut sum: f64 = 0.0;
-            for (block, weights) in delta.chunks_exact_mut(n).zip(scale.chunks_exact(n)) {
-                newton.solve(block);
+            newton.solve_many(delta);
+            for (block, weights) in delta.chunks_exact(n).zip(scale.chunks_exact(n)) {
                 // NaN must not be lost to `max`.
                 let s = scaled_sum_of_squares(block, weights);
                 sum = if s.is_nan() { s } else { sum.max(s) };
@@ -433,30 +474,53 @@ impl Stepper {
                     Some(stage) => {
                         sys.stats.jac_evals += 1;
                         sys.stats.factorizations += 1;
-                        stage.load_jacobian(sys.model, ti, z, sys.p) && stage.factor(hg).is_ok()
+                        // f comes with the Jacobians; the Newton iteration's scratch holds it.
+                        let loaded = if self.stage_solve {
+                            stage.load_jacobians(sys.model, ti, z, sys.p, &mut self.f, &mut self.fp)
+                        } else {
+                            stage.load_jacobian(sys.model, ti, z, sys.p)
+                        };
+                        loaded && stage.factor(hg).is_ok()
                     }
                     None => false,
                 };
-                let (matrix, eta_start) = match (&self.stage_matrix, exact) {
-                    (Some(stage), true) => (stage, 0.0),
-                    _ => (&self.newton, eta.max(f64::EPSILON)),
-                };
-                let result = Self::iterate(
-                    matrix,
-                    self.kappa,
-                    eta_start,
-                    hg,
-                    &self.base[sens.clone()],
-                    &self.scale[sens.clone()],
-                    sensitivities,
-                    &mut self.g,
-                    &mut self.delta_sens,
-                    &mut self.theta_max,
-                    &mut iterations,
-                    |u, g| sys.sensitivity_rhs(ti, z, u, g),
-                );
-                if let Err(e) = result {
-                    return e;
+                match (&self.stage_matrix, exact) {
+                    (Some(stage), true) if self.stage_solve => {
+                        // The stage equation is linear in W, (I - h gamma f_x) W = base_S +
+                        // h gamma f_p DP: M_i solves it as the corrector's one iteration would,
+                        // without the products f_x W.
+                        sys.parameter_products(&self.fp, sensitivities);
+                        for (w, &b) in sensitivities.iter_mut().zip(&self.base[sens.clone()]) {
+                            *w = b + hg * *w;
+                        }
+                        stage.solve_many(sensitivities);
+                        if !all_finite(sensitivities) {
+                            return Attempt::NonFinite;
+                        }
+                    }
+                    (stage, exact) => {
+                        let (matrix, eta_start) = match (stage, exact) {
+                            (Some(stage), true) => (stage, 0.0),
+                            _ => (&self.newton, eta.max(f64::EPSILON)),
+                        };
+                        let result = Self::iterate(
+                            matrix,
+                            self.kappa,
+                            eta_start,
+                            hg,
+                            &self.base[sens.clone()],
+                            &self.scale[sens.clone()],
+                            sensitivities,
+                            &mut self.g,
+                            &mut self.delta_sens,
+                            &mut self.theta_max,
+                            &mut iterations,
+                            |u, g| sys.sensitivity_rhs(ti, z, u, g),
+                        );
+                        if let Err(e) = result {
+                            return e;
+                        }
+                    }
                 }
                 let w = &*sensitivities;
                 let ki = &mut self.k[i * len + n..(i + 1) * len];
@@ -484,9 +548,7 @@ impl Stepper {
         if self.n == 0 {
             return 0.0;
         }
-        for block in self.err.chunks_exact_mut(self.n) {
-            self.newton.solve(block);
-        }
+        self.newton.solve_many(&mut self.err);
         error_norm::augmented(&self.err, y, &self.y_new, self.n, self.rtol, self.atol)
     }
 
@@ -699,7 +761,7 @@ pub fn integrate(
     out: &mut SampleOutput,
 ) -> Result<(), (f64, FailureReason)> {
     let len = sys.len();
-    let mut st = Stepper::new(sys.n, sys.m, sys.model.sparsity(), options);
+    let mut st = Stepper::new(sys.n, sys.m, sys.model.sparsity(), sys.model.jacobian_cost(), options);
     let gamma = st.tab.gamma;
     let jumps = sys.model.breakpoints_are_jumps();
     let mut probe = vec![0.0; len];

@@ -77,6 +77,43 @@ pub fn dense_lu_solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
     }
 }
 
+/// Solves `A X = B` in place for the blocks of n of `b` (one right-hand side each) from the
+/// factors of [`dense_lu_factor`]. The substitutions run over all blocks at once, so the blocks'
+/// chains of dependent operations interleave: one block's forward and back substitution is a
+/// chain of n^2 dependent multiply-adds, whose latency, not their number, is its cost.
+pub fn dense_lu_solve_many(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
+    let blocks = b.len() / n.max(1);
+    let (lu, b) = (&lu[..n * n], &mut b[..blocks * n]);
+    for block in b.chunks_exact_mut(n) {
+        for (k, &p) in pivots[..n].iter().enumerate() {
+            block.swap(k, p);
+        }
+    }
+    for i in 1..n {
+        for (j, &l) in lu[i * n..i * n + i].iter().enumerate() {
+            if l != 0.0 {
+                for block in b.chunks_exact_mut(n) {
+                    block[i] -= l * block[j];
+                }
+            }
+        }
+    }
+    for i in (0..n).rev() {
+        for (j, &u) in lu[i * n + i + 1..(i + 1) * n].iter().enumerate() {
+            if u != 0.0 {
+                let j = i + 1 + j;
+                for block in b.chunks_exact_mut(n) {
+                    block[i] -= u * block[j];
+                }
+            }
+        }
+        let inverse = lu[i * n + i];
+        for block in b.chunks_exact_mut(n) {
+            block[i] *= inverse;
+        }
+    }
+}
+
 /// Row-major band storage with room for the fill of partial pivoting: row i holds columns
 /// `i - kl ..= i + ku + kl` at offsets `0 ..= 2 kl + ku`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -187,6 +224,7 @@ pub struct NewtonMatrix {
 /// cond(M) eps |x|, is the same order as the substitutions'.
 const SMALL_INVERSE: usize = 8;
 
+#[derive(Clone, Copy)]
 enum Layout {
     Dense,
     /// J in a band of `kl + ku + 1` per row (no fill), the factors in `lu_shape`.
@@ -233,13 +271,21 @@ impl NewtonMatrix {
     /// structure or outside the matrix are ignored (a model defined at run time could report
     /// them; they must not corrupt memory or panic). Returns false if an entry is not finite.
     pub fn load_jacobian(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64]) -> bool {
-        self.load(model, t, x, p, false)
+        self.load(model, t, x, p, false, None)
+    }
+
+    /// Loads J and, with it, f and the entries `(row, parameter, value)` of f_p into `fp`
+    /// (`Model::jacobians`: one set of sweeps for both where the model colours them together).
+    /// Returns false if an entry of J or f_p is not finite.
+    pub fn load_jacobians(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64], f: &mut [f64], fp: &mut Vec<(usize, usize, f64)>) -> bool {
+        fp.clear();
+        self.load(model, t, x, p, false, Some((f, fp))) && fp.iter().all(|e| e.2.is_finite())
     }
 
     /// Loads J^T instead of J, for the transposed stage systems of the adjoint: the matrix must
     /// have been made with the transposed structure (`Sparsity::transposed`).
     pub fn load_transposed_jacobian(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64]) -> bool {
-        self.load(model, t, x, p, true)
+        self.load(model, t, x, p, true, None)
     }
 
     /// The loaded matrix's stored entries (dense rows or band rows), to tell whether a newly
@@ -248,32 +294,34 @@ impl NewtonMatrix {
         &self.jacobian
     }
 
-    fn load(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64], transpose: bool) -> bool {
+    fn load(
+        &mut self,
+        model: &dyn Model,
+        t: f64,
+        x: &[f64],
+        p: &[f64],
+        transpose: bool,
+        parameters: Option<(&mut [f64], &mut Vec<(usize, usize, f64)>)>,
+    ) -> bool {
         self.jacobian.iter_mut().for_each(|v| *v = 0.0);
         let n = self.n;
         let mut finite = true;
-        match self.layout {
-            Layout::Dense => {
-                let jac = &mut self.jacobian;
-                model.jacobian_x(t, x, p, &mut |i, j, v| {
-                    let (i, j) = if transpose { (j, i) } else { (i, j) };
-                    if i < n && j < n {
-                        jac[i * n + j] = v;
-                        finite &= v.is_finite();
-                    }
-                });
+        let layout = self.layout;
+        let jac = &mut self.jacobian;
+        let mut set = |i: usize, j: usize, v: f64| {
+            let (i, j) = if transpose { (j, i) } else { (i, j) };
+            let at = match layout {
+                Layout::Dense => (i < n && j < n).then(|| i * n + j),
+                Layout::Band { kl, ku, .. } => (i < n && j < n && j + kl >= i && j <= i + ku).then(|| i * (kl + ku + 1) + (j + kl - i)),
+            };
+            if let Some(at) = at {
+                jac[at] = v;
+                finite &= v.is_finite();
             }
-            Layout::Band { kl, ku, .. } => {
-                let jac = &mut self.jacobian;
-                let width = kl + ku + 1;
-                model.jacobian_x(t, x, p, &mut |i, j, v| {
-                    let (i, j) = if transpose { (j, i) } else { (i, j) };
-                    if i < n && j < n && j + kl >= i && j <= i + ku {
-                        jac[i * width + (j + kl - i)] = v;
-                        finite &= v.is_finite();
-                    }
-                });
-            }
+        };
+        match parameters {
+            Some((f, fp)) => model.jacobians(t, x, p, f, &mut set, &mut |i, k, v| fp.push((i, k, v))),
+            None => model.jacobian_x(t, x, p, &mut set),
         }
         let row = match self.layout {
             Layout::Dense => n,
@@ -319,6 +367,19 @@ impl NewtonMatrix {
                     }
                 }
                 band_lu_factor(&mut self.lu, lu_shape, &mut self.pivots)
+            }
+        }
+    }
+
+    /// Solves `M x = b` in place for every block of n of `b` (several right-hand sides, as the
+    /// sensitivity directions are), with the last factorisation.
+    pub fn solve_many(&self, b: &mut [f64]) {
+        match self.layout {
+            Layout::Dense if self.inverse.is_empty() && b.len() > self.n => dense_lu_solve_many(&self.lu, self.n, &self.pivots, b),
+            _ => {
+                for block in b.chunks_exact_mut(self.n.max(1)) {
+                    self.solve(block);
+                }
             }
         }
     }
@@ -411,6 +472,57 @@ mod tests {
         for (x, t) in b.iter().zip(&x_true) {
             // A 3x3 system with condition number about 10: a few ulps.
             assert!((x - t).abs() < 1e-14, "{x} vs {t}");
+        }
+    }
+
+    /// Several right-hand sides at once against one at a time, on matrices that need row
+    /// interchanges (a weak diagonal) and on one with exact zeros in its factors: the same
+    /// operations on each block in another order of the subtractions, so equal to roundoff of
+    /// the substitutions, 1e-12 relative to |A^-1| |b| (the solutions' size, condition up to
+    /// about 1e3 here); and M's `solve_many` on a matrix larger than the explicit inverse's.
+    #[test]
+    fn several_right_hand_sides_solve_as_one_at_a_time() {
+        let mut next = sequence(23);
+        for n in [1usize, 2, 5, 9, 14] {
+            for blocks in [1usize, 2, 7] {
+                let mut a: Vec<f64> = (0..n * n).map(|k| if k % (n + 1) == 0 { 0.2 * next() + 0.5 } else { next() }).collect();
+                if n > 2 {
+                    a[n] = 0.0;
+                    a[2 * n + 1] = 0.0;
+                }
+                let b: Vec<f64> = (0..n * blocks).map(|_| next()).collect();
+                let mut lu = a.clone();
+                let mut piv = vec![0; n];
+                dense_lu_factor(&mut lu, n, &mut piv).unwrap();
+                let mut many = b.clone();
+                dense_lu_solve_many(&lu, n, &piv, &mut many);
+                for (r, block) in b.chunks_exact(n).enumerate() {
+                    let mut one = block.to_vec();
+                    dense_lu_solve(&lu, n, &piv, &mut one);
+                    let size = one.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+                    for i in 0..n {
+                        assert!((many[r * n + i] - one[i]).abs() <= 1e-12 * size, "n={n} blocks={blocks} block {r} row {i}");
+                    }
+                    let residual = mat_vec(&a, n, &many[r * n..(r + 1) * n]);
+                    for i in 0..n {
+                        assert!((residual[i] - block[i]).abs() <= 1e-12 * (1.0 + size), "n={n} residual");
+                    }
+                }
+            }
+        }
+        let n = SMALL_INVERSE + 3;
+        let mut m = NewtonMatrix::new(n, Sparsity::Dense);
+        m.jacobian = (0..n * n).map(|_| next()).collect();
+        m.factor(0.1).unwrap();
+        let b: Vec<f64> = (0..3 * n).map(|_| next()).collect();
+        let mut many = b.clone();
+        m.solve_many(&mut many);
+        for (r, block) in b.chunks_exact(n).enumerate() {
+            let mut one = block.to_vec();
+            m.solve(&mut one);
+            for i in 0..n {
+                assert!((many[r * n + i] - one[i]).abs() <= 1e-13 * (1.0 + one[i].abs()), "M: block {r} row {i}");
+            }
         }
     }
 

@@ -351,7 +351,7 @@ fn esdirk5_converges_with_orders_five_and_four() {
     for (q, steps) in [10usize, 20, 40].into_iter().enumerate() {
         for embedded in [false, true] {
             let mut sys = AugmentedSystem::new(model.as_ref(), &[], None, 1);
-            let mut st = Stepper::new(1, 0, crate::model::Sparsity::Dense, &opts);
+            let mut st = Stepper::new(1, 0, crate::model::Sparsity::Dense, model.jacobian_cost(), &opts);
             let h = t_end / steps as f64;
             let mut y = [x0];
             for s in 0..steps {

@@ -11,6 +11,7 @@
 //! from the derivative rules of `derivatives`. Nothing downstream knows the model was written
 //! as text.
 
+pub mod colouring;
 pub mod derivatives;
 pub mod graph;
 pub mod inputs;
@@ -23,13 +24,14 @@ use std::collections::{BTreeSet, HashMap};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
+use colouring::Colouring;
 use graph::{Graph, Kind, Names, NodeId};
 pub use inputs::{Interpolation, Signal};
 use lexer::Fault;
 use parser::Expr;
 use tape::Tape;
 
-use super::{Constants, Model, ModelInfo, Quantity, Sparsity};
+use super::{Constants, JacobianCost, Model, ModelInfo, Quantity, Sparsity};
 use derivatives::Op;
 
 /// Variables whose definitions refer to each other more deeply than this are refused: each level
@@ -392,7 +394,8 @@ impl Definition {
             initial_roots.push(id);
         }
         let rhs = Tape::new(&graph, &rhs_roots);
-        let sparsity = sparsity_of(&rhs.state_pattern(n), n);
+        let colourings = Colourings::of(&rhs.pattern(n, self.text.parameters.len()), n, self.text.parameters.len());
+        let sparsity = sparsity_of(&colourings.state_pattern, n);
         let mut input_times: Vec<f64> = signals.iter().flat_map(|s| s.times.iter().copied()).collect();
         input_times.sort_by(f64::total_cmp);
         input_times.dedup();
@@ -431,6 +434,7 @@ impl Definition {
             rhs,
             signals,
             sparsity,
+            colourings,
             input_times,
             n_regs: graph.len(),
             id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
@@ -482,6 +486,35 @@ fn switching_times(graph: &Graph, roots: &[NodeId]) -> Vec<NodeId> {
         }
     }
     times
+}
+
+/// Curtis-Powell-Reid colourings of the right-hand side's Jacobians (`colouring`), from the
+/// graph's pattern: f_x's columns, f_p's, and both side by side (states first), for
+/// `jacobian_x`, `jacobian_p` and `jacobians`. Independent of [`Sparsity`], which decides only
+/// the linear solver's storage: an SBML model is dense for the LU but a reaction network's
+/// columns meet few rows.
+#[derive(Debug)]
+struct Colourings {
+    x: Colouring,
+    p: Colouring,
+    joint: Colouring,
+    /// Each row's states.
+    state_pattern: Vec<Vec<usize>>,
+}
+
+impl Colourings {
+    /// From the rows of `[f_x f_p]` (parameter k in column n + k).
+    fn of(pattern: &[Vec<usize>], n: usize, np: usize) -> Colourings {
+        let state_pattern: Vec<Vec<usize>> = pattern.iter().map(|row| row.iter().copied().filter(|&j| j < n).collect()).collect();
+        let parameter_pattern: Vec<Vec<usize>> =
+            pattern.iter().map(|row| row.iter().filter(|&&j| j >= n).map(|j| j - n).collect()).collect();
+        Colourings {
+            x: Colouring::greedy(&state_pattern, n),
+            p: Colouring::greedy(&parameter_pattern, np),
+            joint: Colouring::greedy(pattern, n + np),
+            state_pattern,
+        }
+    }
 }
 
 /// Banded when the pattern leaves some band of entries out (the linear solver then works on
@@ -654,6 +687,7 @@ pub struct EquationModel {
     initial_depends_on_parameters: bool,
     signals: Vec<Signal>,
     sparsity: Sparsity,
+    colourings: Colourings,
     /// Every input's sample times, sorted, once each: kinks (linear) or jumps (previous).
     input_times: Vec<f64>,
     n_regs: usize,
@@ -765,6 +799,48 @@ impl EquationModel {
         (self.rhs.instructions(), self.outputs.instructions())
     }
 
+    /// The columns of a Jacobian of the right-hand side by `colouring`, one forward sweep per
+    /// colour: over the states (`states`), the parameters (`parameters`), or both (states first).
+    /// Calls `set(column, row, value)` for every entry of the pattern; writes f into `f` if given.
+    #[allow(clippy::too_many_arguments)]
+    fn coloured(
+        &self,
+        t: f64,
+        x: &[f64],
+        p: &[f64],
+        colouring: &Colouring,
+        states: bool,
+        parameters: bool,
+        f: Option<&mut [f64]>,
+        set: &mut dyn FnMut(usize, usize, f64),
+    ) {
+        let n = x.len();
+        let colours = colouring.colours();
+        let offset = if states { n } else { 0 };
+        let lanes = self.n_regs * tape::LANES;
+        self.evaluated(Which::Rhs, t, x, p, lanes + n * colours, |tape, regs, rest| {
+            if let Some(f) = f {
+                tape.root_values(regs, f);
+            }
+            let (dt, out) = rest.split_at_mut(lanes);
+            let seed = |column: usize, sweep: usize| if colouring.colour(column) == sweep { 1.0 } else { 0.0 };
+            tape.tangents(
+                regs,
+                dt,
+                colours,
+                |i, sweep| if states { seed(i, sweep) } else { 0.0 },
+                |k, sweep| if parameters { seed(offset + k, sweep) } else { 0.0 },
+                out,
+            );
+            for j in 0..colouring.len() {
+                let c = colouring.colour(j);
+                for &i in colouring.rows(j) {
+                    set(j, i, out[c * n + i]);
+                }
+            }
+        })
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn jvp(&self, which: Which, t: f64, x: &[f64], p: &[f64], vx: &[f64], vp: &[f64], m: usize, f: &mut [f64], df: &mut [f64]) {
         let (n, np) = (x.len(), p.len());
@@ -797,38 +873,32 @@ impl Model for EquationModel {
     }
 
     fn jacobian_x(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
-        let n = x.len();
-        // Columns that share no row are seeded together (Curtis-Powell-Reid): within a band of
-        // width lower + upper + 1, columns j and j + width never meet in a row.
-        let (colours, lower, upper) = match self.sparsity {
-            Sparsity::Dense => (n, n, n),
-            Sparsity::Banded { lower, upper } => ((lower + upper + 1).min(n), lower, upper),
-        };
-        let lanes = self.n_regs * tape::LANES;
-        self.evaluated(Which::Rhs, t, x, p, lanes + n * colours, |tape, regs, rest| {
-            let (dt, out) = rest.split_at_mut(lanes);
-            tape.tangents(regs, dt, colours, |i, j| if i % colours == j { 1.0 } else { 0.0 }, |_, _| 0.0, out);
-            for j in 0..n {
-                let c = j % colours;
-                for i in j.saturating_sub(upper)..(j + lower + 1).min(n) {
-                    set(i, j, out[c * n + i]);
-                }
-            }
-        })
+        let c = &self.colourings.x;
+        self.coloured(t, x, p, c, true, false, None, &mut |j, i, v| set(i, j, v));
     }
 
     fn jacobian_p(&self, t: f64, x: &[f64], p: &[f64], set: &mut dyn FnMut(usize, usize, f64)) {
-        let (n, np) = (x.len(), p.len());
-        let lanes = self.n_regs * tape::LANES;
-        self.evaluated(Which::Rhs, t, x, p, lanes + n * np, |tape, regs, rest| {
-            let (dt, out) = rest.split_at_mut(lanes);
-            tape.tangents(regs, dt, np, |_, _| 0.0, |k, j| if k == j { 1.0 } else { 0.0 }, out);
-            for k in 0..np {
-                for i in 0..n {
-                    set(i, k, out[k * n + i]);
-                }
-            }
-        })
+        let c = &self.colourings.p;
+        self.coloured(t, x, p, c, false, true, None, &mut |k, i, v| set(i, k, v));
+    }
+
+    fn jacobians(
+        &self,
+        t: f64,
+        x: &[f64],
+        p: &[f64],
+        f: &mut [f64],
+        set_x: &mut dyn FnMut(usize, usize, f64),
+        set_p: &mut dyn FnMut(usize, usize, f64),
+    ) {
+        let n = x.len();
+        let mut set = |j: usize, i: usize, v: f64| if j < n { set_x(i, j, v) } else { set_p(i, j - n, v) };
+        self.coloured(t, x, p, &self.colourings.joint, true, true, Some(f), &mut set);
+    }
+
+    fn jacobian_cost(&self) -> JacobianCost {
+        let c = &self.colourings;
+        JacobianCost { x: c.x.colours(), p: c.p.colours(), joint: c.joint.colours() }
     }
 
     fn outputs(&self, t: f64, x: &[f64], p: &[f64], y: &mut [f64]) {

@@ -435,10 +435,26 @@ impl Tape {
     /// For each root, the states its value depends on through a derivative (sorted): the
     /// nonzero pattern of its row of the state Jacobian, as far as the graph can tell.
     pub fn state_pattern(&self, n_states: usize) -> Vec<Vec<usize>> {
-        let words = n_states.div_ceil(64).max(1);
+        self.pattern(n_states, 0)
+    }
+
+    /// For each root, the states (columns `0..n_states`) and parameters (columns `n_states + k`)
+    /// its value depends on through a derivative, sorted: the nonzero pattern of its row of
+    /// `[f_x f_p]`. It follows the tangent rules themselves, so a column outside a row's pattern
+    /// contributes exactly nothing to that row's tangent (what a colouring relies on). With
+    /// `n_params` 0 the parameters are left out.
+    pub fn pattern(&self, n_states: usize, n_params: usize) -> Vec<Vec<usize>> {
+        let columns = n_states + n_params;
+        let words = columns.div_ceil(64).max(1);
         let mut sets = vec![0u64; self.n_regs * words];
+        let mut seed = |reg: u32, column: usize| sets[reg as usize * words + column / 64] |= 1 << (column % 64);
         for &(reg, i) in &self.states {
-            sets[reg as usize * words + i as usize / 64] |= 1 << (i % 64);
+            seed(reg, i as usize);
+        }
+        if n_params > 0 {
+            for &(reg, k) in &self.params {
+                seed(reg, n_states + k as usize);
+            }
         }
         for &(dst, rule) in &self.rules {
             let sources = match rule {
@@ -464,7 +480,7 @@ impl Tape {
                     return Vec::new();
                 }
                 let set = &sets[r as usize * words..(r as usize + 1) * words];
-                (0..n_states).filter(|&j| set[j / 64] & (1 << (j % 64)) != 0).collect()
+                (0..columns).filter(|&j| set[j / 64] & (1 << (j % 64)) != 0).collect()
             })
             .collect()
     }

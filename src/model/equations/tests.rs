@@ -167,6 +167,116 @@ fn a_chain_is_banded_and_its_jacobian_exact() {
     assert!(max_rel_error(&m, 0.0, &x, &[1.5]) < 1e-6);
 }
 
+/// A reaction network A -> B -> C, C + D <-> E -> F with Michaelis-Menten, mass-action and a
+/// reversible step, F inhibiting the first: dense for the LU (F reaches A's row, so the band
+/// would be as wide as the matrix) but each column of f_x meets at most four rows and each
+/// parameter two or three. Its coloured
+/// Jacobians (f_x, f_p, and both in one set of sweeps) against one forward sweep per column
+/// (`rhs_jvp` along each unit direction), which must agree bit for bit: a column outside a
+/// row's pattern adds exactly nothing to that row's tangent. And against central differences.
+#[test]
+fn coloured_jacobians_equal_one_sweep_per_column() {
+    let text = ModelText {
+        name: "network".into(),
+        description: String::new(),
+        states: ["A", "B", "C", "D", "E", "F"].iter().map(|s| q(s, 1.0)).collect(),
+        parameters: ["k1", "Km", "k2", "k3", "k4", "k5"].iter().map(|s| q(s, 0.5)).collect(),
+        constants: vec![],
+        inputs: vec![],
+        variables: pairs(&[("v1", "k1*A/(Km + A)/(1 + F)"), ("v2", "k2*B"), ("v3", "k3*C*D - k4*E"), ("v4", "k5*E")]),
+        equations: pairs(&[("A", "-v1"), ("B", "v1 - v2"), ("C", "v2 - v3"), ("D", "-v3"), ("E", "v3 - v4"), ("F", "v4")]),
+        outputs: vec![],
+        initial: vec![],
+        breakpoints: vec![],
+        prefix: "model.".into(),
+        reactions: vec![],
+    };
+    let m = compile(text);
+    let (n, np) = (6, 6);
+    assert_eq!(m.sparsity(), Sparsity::Dense);
+    let cost = m.jacobian_cost();
+    // Row C meets four states (B, C, D, E): at least 4 colours for f_x; at least 3 for f_p (row
+    // C meets k2, k3, k4); both fewer than the columns, the point of colouring.
+    assert!(cost.x >= 4 && cost.x < n, "{cost:?}");
+    assert!(cost.p >= 3 && cost.p < np, "{cost:?}");
+    assert!(cost.joint < n + np && cost.joint >= cost.x.max(cost.p), "{cost:?}");
+    let mut next = crate::test_support::sequence(17);
+    for _ in 0..5 {
+        let x: Vec<f64> = (0..n).map(|_| 1.0 + 0.5 * next()).collect();
+        let p: Vec<f64> = (0..np).map(|_| 0.7 + 0.3 * next()).collect();
+        assert_coloured_jacobians_exact(&m, 0.3, &x, &p);
+        assert!(max_rel_error(&m, 0.3, &x, &p) < 1e-6);
+    }
+}
+
+/// `jacobian_x`, `jacobian_p` and `jacobians` at (t, x, p) equal to one `rhs_jvp` per unit
+/// direction, bit for bit, with nothing set outside what those make nonzero.
+fn assert_coloured_jacobians_exact(m: &EquationModel, t: f64, x: &[f64], p: &[f64]) {
+    let (n, np) = (x.len(), p.len());
+    let mut want_x = vec![vec![0.0; n]; n];
+    let mut want_p = vec![vec![0.0; np]; n];
+    let (mut f, mut df) = (vec![0.0; n], vec![0.0; n]);
+    for k in 0..n + np {
+        let (mut vx, mut vp) = (vec![0.0; n], vec![0.0; np]);
+        if k < n { vx[k] = 1.0 } else { vp[k - n] = 1.0 }
+        m.rhs_jvp(t, x, p, &vx, &vp, &mut f, &mut df);
+        for i in 0..n {
+            if k < n { want_x[i][k] = df[i] } else { want_p[i][k - n] = df[i] }
+        }
+    }
+    // NaN where nothing is set, then zero: an entry outside the pattern must be zero in the
+    // sweeps, and NaN-safe comparison needs the same values (a NaN entry would fail it).
+    let unset = |rows: usize, cols: usize| vec![vec![f64::NAN; cols]; rows];
+    let settle = |j: &mut Vec<Vec<f64>>| j.iter_mut().flatten().filter(|v| v.is_nan()).for_each(|v| *v = 0.0);
+    let name = &m.info().kind;
+    let (mut jx, mut jp) = (unset(n, n), unset(n, np));
+    m.jacobian_x(t, x, p, &mut |i, j, v| jx[i][j] = v);
+    m.jacobian_p(t, x, p, &mut |i, k, v| jp[i][k] = v);
+    settle(&mut jx);
+    settle(&mut jp);
+    assert_eq!(jx, want_x, "{name}: f_x");
+    assert_eq!(jp, want_p, "{name}: f_p");
+    let (mut jx, mut jp, mut f_joint) = (unset(n, n), unset(n, np), vec![0.0; n]);
+    m.jacobians(t, x, p, &mut f_joint, &mut |i, j, v| jx[i][j] = v, &mut |i, k, v| jp[i][k] = v);
+    settle(&mut jx);
+    settle(&mut jp);
+    assert_eq!(jx, want_x, "{name}: f_x with f_p");
+    assert_eq!(jp, want_p, "{name}: f_p with f_x");
+    let mut f_plain = vec![0.0; n];
+    m.rhs(t, x, p, &mut f_plain);
+    assert_eq!(f_joint, f_plain, "{name}: f");
+}
+
+/// Every SBML model shipped under problems/petab: its coloured Jacobians exact at its initial
+/// state and default parameters (each moved by up to 10%, the state by 0.01 more so that zero
+/// species move too), and what colouring saves, printed: sweeps for f_x, f_p and both against
+/// their columns.
+#[test]
+fn coloured_jacobians_of_the_shipped_sbml_models_are_exact() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("problems/petab");
+    let mut models: Vec<_> = std::fs::read_dir(&root)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .flat_map(|dir| std::fs::read_dir(dir.path()).into_iter().flatten().filter_map(|e| e.ok()))
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "xml") && p.file_name().is_some_and(|f| f.to_string_lossy().starts_with("model_")))
+        .collect();
+    models.sort();
+    assert!(models.len() >= 3, "{models:?}");
+    let mut next = crate::test_support::sequence(29);
+    for path in &models {
+        let sbml = crate::model::sbml::read(path).unwrap();
+        let m = sbml.definition().unwrap().compile(&Constants::new(), Vec::new()).unwrap();
+        let info = m.info().clone();
+        let x: Vec<f64> = info.default_x0().iter().map(|v| v * (1.0 + 0.1 * next()) + 0.01 * next()).collect();
+        let p: Vec<f64> = info.default_parameters().iter().map(|v| v * (1.0 + 0.1 * next())).collect();
+        assert_coloured_jacobians_exact(&m, 0.5, &x, &p);
+        let c = m.jacobian_cost();
+        println!("{}: {} states, {} parameters: sweeps f_x {}, f_p {}, both {}", info.kind, x.len(), p.len(), c.x, c.p, c.joint);
+        assert!(c.x <= x.len() && c.p <= p.len() && c.joint <= c.x + c.p);
+    }
+}
+
 #[test]
 fn a_zero_order_hold_input_is_right_continuous_in_the_model() {
     let mut text = mass_spring();
