@@ -78,41 +78,64 @@ pub fn dense_lu_solve(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
 }
 
 /// Solves `A X = B` in place for the blocks of n of `b` (one right-hand side each) from the
-/// factors of [`dense_lu_factor`]. The substitutions run over all blocks at once, so the blocks'
-/// chains of dependent operations interleave: one block's forward and back substitution is a
-/// chain of n^2 dependent multiply-adds, whose latency, not their number, is its cost.
+/// factors of [`dense_lu_factor`]. One block's forward and back substitution is a chain of n^2
+/// dependent multiply-adds, whose latency, not their number, is its cost: here the blocks go
+/// through in groups of [`GROUP`], each row of the group a fixed-length array, so that every
+/// step of the substitution works on the group's right-hand sides side by side.
 pub fn dense_lu_solve_many(lu: &[f64], n: usize, pivots: &[usize], b: &mut [f64]) {
-    let blocks = b.len() / n.max(1);
-    let (lu, b) = (&lu[..n * n], &mut b[..blocks * n]);
-    for block in b.chunks_exact_mut(n) {
-        for (k, &p) in pivots[..n].iter().enumerate() {
-            block.swap(k, p);
-        }
+    if n == 0 {
+        return;
     }
-    for i in 1..n {
-        for (j, &l) in lu[i * n..i * n + i].iter().enumerate() {
-            if l != 0.0 {
-                for block in b.chunks_exact_mut(n) {
-                    block[i] -= l * block[j];
-                }
-            }
-        }
-    }
-    for i in (0..n).rev() {
-        for (j, &u) in lu[i * n + i + 1..(i + 1) * n].iter().enumerate() {
-            if u != 0.0 {
-                let j = i + 1 + j;
-                for block in b.chunks_exact_mut(n) {
-                    block[i] -= u * block[j];
-                }
-            }
-        }
-        let inverse = lu[i * n + i];
+    if n > GROUPED_MAX {
         for block in b.chunks_exact_mut(n) {
-            block[i] *= inverse;
+            dense_lu_solve(lu, n, pivots, block);
+        }
+        return;
+    }
+    let lu = &lu[..n * n];
+    let mut x = [[0.0f64; GROUP]; GROUPED_MAX];
+    let x = &mut x[..n];
+    for group in b.chunks_mut(GROUP * n) {
+        let blocks = group.len() / n;
+        for (r, block) in group.chunks_exact(n).enumerate() {
+            for (row, &v) in x.iter_mut().zip(block) {
+                row[r] = v;
+            }
+        }
+        for (k, &p) in pivots[..n].iter().enumerate() {
+            x.swap(k, p);
+        }
+        for i in 1..n {
+            let mut acc = x[i];
+            for (row, &l) in x[..i].iter().zip(&lu[i * n..i * n + i]) {
+                for (a, v) in acc.iter_mut().zip(row) {
+                    *a -= l * v;
+                }
+            }
+            x[i] = acc;
+        }
+        for i in (0..n).rev() {
+            let mut acc = x[i];
+            for (row, &u) in x[i + 1..].iter().zip(&lu[i * n + i + 1..(i + 1) * n]) {
+                for (a, v) in acc.iter_mut().zip(row) {
+                    *a -= u * v;
+                }
+            }
+            let inverse = lu[i * n + i];
+            x[i] = acc.map(|a| a * inverse);
+        }
+        for (r, block) in group.chunks_exact_mut(n).enumerate().take(blocks) {
+            for (v, row) in block.iter_mut().zip(x.iter()) {
+                *v = row[r];
+            }
         }
     }
 }
+
+/// Right-hand sides substituted side by side in [`dense_lu_solve_many`], and the largest order
+/// it groups them for (its work array is on the stack).
+const GROUP: usize = 4;
+const GROUPED_MAX: usize = 64;
 
 /// Row-major band storage with room for the fill of partial pivoting: row i holds columns
 /// `i - kl ..= i + ku + kl` at offsets `0 ..= 2 kl + ku`.
