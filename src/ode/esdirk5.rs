@@ -213,7 +213,8 @@ pub struct Stepper {
     /// Whether the stage's sensitivities are solved with M_i and f_p loaded beside it, not
     /// corrected with directional derivatives (see `sensitivity_route`).
     stage_solve: bool,
-    /// The entries (row, parameter, value) of f_p(t_i, Z_i) for `stage_solve`.
+    /// The entries (row, column, value) of f_x(t_i, Z_i) and f_p(t_i, Z_i) for `stage_solve`.
+    jx: Vec<(usize, usize, f64)>,
     fp: Vec<(usize, usize, f64)>,
     n: usize,
     m: usize,
@@ -269,6 +270,7 @@ impl Stepper {
             newton: NewtonMatrix::new(n, sparsity),
             stage_matrix: (route != SensitivityRoute::StepMatrix).then(|| NewtonMatrix::new(n, sparsity)),
             stage_solve: route == SensitivityRoute::StageSolve,
+            jx: Vec::new(),
             fp: Vec::new(),
             n,
             m,
@@ -476,7 +478,7 @@ impl Stepper {
                         sys.stats.factorizations += 1;
                         // f comes with the Jacobians; the Newton iteration's scratch holds it.
                         let loaded = if self.stage_solve {
-                            stage.load_jacobians(sys.model, ti, z, sys.p, &mut self.f, &mut self.fp)
+                            stage.load_jacobians(sys.model, ti, z, sys.p, &mut self.f, &mut self.jx, &mut self.fp)
                         } else {
                             stage.load_jacobian(sys.model, ti, z, sys.p)
                         };
@@ -486,14 +488,27 @@ impl Stepper {
                 };
                 match (&self.stage_matrix, exact) {
                     (Some(stage), true) if self.stage_solve => {
-                        // The stage equation is linear in W, (I - h gamma f_x) W = base_S +
-                        // h gamma f_p DP: M_i solves it as the corrector's one iteration would,
-                        // without the products f_x W.
-                        sys.parameter_products(&self.fp, sensitivities);
-                        for (w, &b) in sensitivities.iter_mut().zip(&self.base[sens.clone()]) {
-                            *w = b + hg * *w;
+                        // The corrector's one iteration with M_i, `W += M_i^-1 (base_S + h gamma
+                        // (f_x W + f_p DP) - W)`, its products from the Jacobians just loaded.
+                        // The correction of the predictor, not a solve of the whole right-hand
+                        // side: that one carries cond(M_i) times the rounding of base_S into W,
+                        // and Lucarelli_CellSystems2018's error test then rejected 4615 steps
+                        // where the correction rejects 86.
+                        let g = &mut self.g;
+                        sys.parameter_products(&self.fp, g);
+                        for (gr, wr) in g.chunks_exact_mut(n).zip(sensitivities.chunks_exact(n)) {
+                            for &(i, j, v) in &self.jx {
+                                gr[i] += v * wr[j];
+                            }
                         }
-                        stage.solve_many(sensitivities);
+                        let base = &self.base[sens.clone()];
+                        for ((d, (&b, &gv)), &w) in self.delta_sens.iter_mut().zip(base.iter().zip(g.iter())).zip(sensitivities.iter()) {
+                            *d = b + hg * gv - w;
+                        }
+                        stage.solve_many(&mut self.delta_sens);
+                        for (w, d) in sensitivities.iter_mut().zip(&self.delta_sens) {
+                            *w += d;
+                        }
                         if !all_finite(sensitivities) {
                             return Attempt::NonFinite;
                         }

@@ -297,12 +297,25 @@ impl NewtonMatrix {
         self.load(model, t, x, p, false, None)
     }
 
-    /// Loads J and, with it, f and the entries `(row, parameter, value)` of f_p into `fp`
+    /// Loads J and, with it, f, J's entries `(row, column, value)` into `jx` (those inside the
+    /// matrix and its structure) and f_p's `(row, parameter, value)` into `fp`
     /// (`Model::jacobians`: one set of sweeps for both where the model colours them together).
-    /// Returns false if an entry of J or f_p is not finite.
-    pub fn load_jacobians(&mut self, model: &dyn Model, t: f64, x: &[f64], p: &[f64], f: &mut [f64], fp: &mut Vec<(usize, usize, f64)>) -> bool {
+    /// Returns false if an entry of J is not finite; those of f_p are the caller's to judge (a
+    /// parameter no direction moves may have a derivative that is not finite, and no effect).
+    #[allow(clippy::too_many_arguments)]
+    pub fn load_jacobians(
+        &mut self,
+        model: &dyn Model,
+        t: f64,
+        x: &[f64],
+        p: &[f64],
+        f: &mut [f64],
+        jx: &mut Vec<(usize, usize, f64)>,
+        fp: &mut Vec<(usize, usize, f64)>,
+    ) -> bool {
+        jx.clear();
         fp.clear();
-        self.load(model, t, x, p, false, Some((f, fp))) && fp.iter().all(|e| e.2.is_finite())
+        self.load(model, t, x, p, false, Some((f, jx, fp)))
     }
 
     /// Loads J^T instead of J, for the transposed stage systems of the adjoint: the matrix must
@@ -324,7 +337,7 @@ impl NewtonMatrix {
         x: &[f64],
         p: &[f64],
         transpose: bool,
-        parameters: Option<(&mut [f64], &mut Vec<(usize, usize, f64)>)>,
+        parameters: Option<(&mut [f64], &mut Vec<(usize, usize, f64)>, &mut Vec<(usize, usize, f64)>)>,
     ) -> bool {
         self.jacobian.iter_mut().for_each(|v| *v = 0.0);
         let n = self.n;
@@ -341,10 +354,20 @@ impl NewtonMatrix {
                 jac[at] = v;
                 finite &= v.is_finite();
             }
+            at.is_some()
         };
         match parameters {
-            Some((f, fp)) => model.jacobians(t, x, p, f, &mut set, &mut |i, k, v| fp.push((i, k, v))),
-            None => model.jacobian_x(t, x, p, &mut set),
+            Some((f, jx, fp)) => {
+                let mut set_x = |i, j, v| {
+                    if set(i, j, v) {
+                        jx.push((i, j, v));
+                    }
+                };
+                model.jacobians(t, x, p, f, &mut set_x, &mut |i, k, v| fp.push((i, k, v)))
+            }
+            None => model.jacobian_x(t, x, p, &mut |i, j, v| {
+                set(i, j, v);
+            }),
         }
         let row = match self.layout {
             Layout::Dense => n,
