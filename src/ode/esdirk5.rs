@@ -30,9 +30,13 @@
 //!   J holds already: where f_x and f_p together cost no more sweeps than J and the m products
 //!   (a model that colours their columns, `model::equations::colouring`: a reaction's rate
 //!   reaches few species, a parameter one or two reactions), both are loaded in one set of
-//!   sweeps and `W = M_i^-1 (base_S + h gamma f_p DP)` directly, with no product at all
+//!   sweeps and the products come from their entries, with no directional derivative at all
 //!   (`sensitivity_route`). Brannmark: 12 sweeps for both (f_x in 4 colours of 9 columns, f_p
-//!   in 8 of 21) against 9 + 14, and no corrector iteration.
+//!   in 8 of 21) against 9 + 14 sweeps. The iteration corrects the predictor rather than
+//!   solving `W = M_i^-1 (base_S + h gamma f_p DP)` outright, the same in exact arithmetic:
+//!   the outright solve carries cond(M_i) times the rounding of base_S into W, and the error
+//!   test then rejected Lucarelli_CellSystems2018's steps (its forward gradient 11.3 s against
+//!   5.7 s).
 //!
 //! Dense output, no step stopping at a sample:
 //! - on a non-stiff step (h |J| <= 1), Hermite interpolation of the values and derivatives at the
@@ -168,7 +172,8 @@ pub enum SensitivityRoute {
     StepMatrix,
     /// The stage's own M_i (f_x loaded at the stage): one corrector iteration of m derivatives.
     StageMatrix,
-    /// M_i with f_p loaded beside it: `W = M_i^-1 (base_S + h gamma f_p DP)`, no derivatives.
+    /// M_i with f_x's and f_p's entries loaded in one set of sweeps: one corrector iteration,
+    /// its products from those entries, no directional derivatives.
     StageSolve,
 }
 
