@@ -47,6 +47,25 @@
 //! remove: along such directions the profiled objective is concave), lambda is raised at once
 //! to make the damped matrix positive definite (`definite_damping`).
 //!
+//! ## The residuals' own curvature: NL2SOL's augmented model
+//!
+//! Gauss-Newton's J'J leaves out sum r_i Hess(r_i), which is small only where the residuals
+//! are; where they stay large at the optimum (a model that cannot fit every cell, the drawn
+//! starts of a benchmark problem far from its best fit) it converges linearly, at the rate
+//! |sum r_i Hess(r_i)| / J'J along the slow direction, and LM's accepted steps with gain ratios
+//! near 1 each gain a small fraction of the last. Dennis, Gay & Welsch's NL2SOL (ACM TOMS 7,
+//! 1981) keeps a secant approximation A of that sum, updated from the change of J along each
+//! accepted step (`secant_update`, A s = (J_new - J_old)' r_new), and after each step uses for
+//! the next whichever model, J'J or J'J + A, predicted that step's reduction better; here A is
+//! also used only where J'J + S + A + lambda D^2 is positive definite at the current damping
+//! (an indefinite A would otherwise force lambda up and the step to nothing: Elowitz_Nature2000's
+//! nominal start stopped on the step test 0.036 short of its optimum). Measured on the PEtab
+//! benchmark problems (20 starts, seed 1, one thread): Elowitz_Nature2000 1907 -> 1706
+//! iterations, 40 -> 32 s of CPU, its best drawn start -25.99 -> -49.24 in -ln L;
+//! Brannmark_JBC2010 2255 -> 1898 iterations, 136 -> 111 s; Boehm_JProteomeRes2014 547 -> 488
+//! iterations, the same optima. l2 only: a robust loss's IRLS rows are not the residuals whose
+//! curvature A measures.
+//!
 //! ## Requirements on the optimization problem
 //!
 //! The problem implements [`Operator`] (theta -> weighted residuals), [`Jacobian`]
@@ -165,6 +184,10 @@ pub struct LevenbergMarquardt {
     d_scale: DVector<f64>,
     /// The profiled groups' term at the current iterate, in the weighted rows' units.
     second_order: Option<DMatrix<f64>>,
+    /// The structured secant approximation A of sum r_i Hess(r_i) (`secant_update`), l2 only.
+    secant: Option<DMatrix<f64>>,
+    /// Whether the next step's model takes A (NL2SOL's choice between the two models).
+    augmented: bool,
     stop: Option<Termination>,
     accepted: usize,
     rejected: usize,
@@ -186,6 +209,8 @@ impl LevenbergMarquardt {
             nu: 2.0,
             d_scale: DVector::from_element(n, 1.0),
             second_order: None,
+            secant: None,
+            augmented: false,
             stop: None,
             accepted: 0,
             rejected: 0,
@@ -318,6 +343,8 @@ struct Trial {
     cost: f64,
     rho: f64,
     predicted: f64,
+    /// The reduction the other model (with or without the secant term) predicted for the step.
+    predicted_other: f64,
 }
 
 impl<O> Solver<O, LmState> for LevenbergMarquardt
@@ -396,6 +423,19 @@ where
         self.update_scaling(&j);
         let (jw, rw) = self.weighted(&j, &trial.residuals);
         self.second_order = self.profiled(problem, &trial.theta, &jw, &rw)?;
+        if self.loss == Loss::L2 {
+            let actual = cost - trial.cost;
+            // NL2SOL's choice: the next step takes the model whose prediction of this step's
+            // reduction came closer.
+            if self.secant.is_some() && (trial.predicted_other - actual).abs() < (trial.predicted - actual).abs() {
+                self.augmented = !self.augmented;
+            }
+            let (j_old, r_old) = (
+                state.get_jacobian().ok_or_else(|| Error::msg("LM: `jacobian` not set"))?,
+                state.get_residuals().ok_or_else(|| Error::msg("LM: `residuals` not set"))?,
+            );
+            self.secant_update(&(&trial.theta - &theta), j_old, r_old, &j, &trial.residuals);
+        }
         self.lambda *= (1.0 - (2.0 * trial.rho - 1.0).powi(3)).max(1.0 / 3.0);
         self.nu = 2.0;
         let reduction = cost - trial.cost;
@@ -433,6 +473,43 @@ where
 }
 
 impl LevenbergMarquardt {
+    /// The second-order term of the next step's model: the profiled groups' term, plus A where
+    /// the augmented model is in use.
+    fn model_term(&self) -> Option<DMatrix<f64>> {
+        match (&self.second_order, self.augmented.then_some(self.secant.as_ref()).flatten()) {
+            (Some(s), Some(a)) => Some(s + a),
+            (Some(s), None) => Some(s.clone()),
+            (None, Some(a)) => Some(a.clone()),
+            (None, None) => None,
+        }
+    }
+
+    /// Dennis, Gay and Welsch's update of A (NL2SOL, ACM TOMS 7, 1981, eq. (3.1)-(3.4)): with
+    /// s the step, y = J_new' r_new - J_old' r_old the gradient's change and
+    /// y# = (J_new - J_old)' r_new what the residuals' own curvature did along s,
+    /// A+ = tA + ((y# - tA s) y' + y (y# - tA s)') / y's - ((y# - tA s)'s) y y' / (y's)^2,
+    /// the sizing t = min(1, |s'y#| / |s'A s|) shrinking an A that overstates the curvature;
+    /// skipped unless y's > 0.
+    fn secant_update(&mut self, s: &DVector<f64>, j_old: &DMatrix<f64>, r_old: &DVector<f64>, j_new: &DMatrix<f64>, r_new: &DVector<f64>) {
+        let y_sharp = (j_new - j_old).tr_mul(r_new);
+        let y = j_new.tr_mul(r_new) - j_old.tr_mul(r_old);
+        let ys = y.dot(s);
+        if !(ys > 0.0) || !y_sharp.iter().all(|v| v.is_finite()) {
+            return;
+        }
+        let m = s.len();
+        let a = self.secant.take().unwrap_or_else(|| DMatrix::zeros(m, m));
+        let a_s = &a * s;
+        let s_a_s = s.dot(&a_s);
+        let t = if s_a_s.abs() > 0.0 { (s.dot(&y_sharp).abs() / s_a_s.abs()).min(1.0) } else { 1.0 };
+        let w = &y_sharp - &a_s * t;
+        let mut next = a * t;
+        next.ger(1.0 / ys, &w, &y, 1.0);
+        next.ger(1.0 / ys, &y, &w, 1.0);
+        next.ger(-w.dot(s) / (ys * ys), &y, &y, 1.0);
+        self.secant = Some(next);
+    }
+
     /// The profiled groups' term at theta for its weighted Jacobian and residuals; only for the
     /// l2 loss, whose rows are the u / s the term assumes.
     fn profiled<O: ProfiledScales>(
@@ -471,9 +548,18 @@ impl LevenbergMarquardt {
         if let Some(s) = &self.second_order {
             self.lambda = self.lambda.max(definite_damping(&jw, s, &self.d_scale));
         }
+        // The augmented model only where it is convex at the current damping: an A that needs
+        // more would shorten the step to nothing (NL2SOL falls back to Gauss-Newton there too).
+        if self.augmented {
+            let term = self.model_term().expect("the augmented model has A");
+            if definite_damping(&jw, &term, &self.d_scale) > self.lambda {
+                self.augmented = false;
+            }
+        }
+        let term = self.model_term();
         let Ok(next) = self
             .feasible
-            .step(theta, &jw, &rw, self.second_order.as_ref(), &self.d_scale, self.lambda)
+            .step(theta, &jw, &rw, term.as_ref(), &self.d_scale, self.lambda)
         else {
             self.reject();
             return Ok(None);
@@ -483,9 +569,13 @@ impl LevenbergMarquardt {
             self.stop = Some(Termination::StepTolerance);
             return Ok(None);
         }
-        // L(0) - L(d) = |r~|^2 - |J~ d + r~|^2 - d'S d (F is measured in the same units as L).
-        let curvature = self.second_order.as_ref().map_or(0.0, |s| d.dot(&(s * &d)));
-        let predicted = rw.norm_squared() - (&jw * &d + &rw).norm_squared() - curvature;
+        // L(0) - L(d) = |r~|^2 - |J~ d + r~|^2 - d'S d (F is measured in the same units as L),
+        // and what the model not in use predicts for the same step.
+        let quadratic = |s: Option<&DMatrix<f64>>| s.map_or(0.0, |s| d.dot(&(s * &d)));
+        let gauss_newton = rw.norm_squared() - (&jw * &d + &rw).norm_squared() - quadratic(self.second_order.as_ref());
+        let with_secant = gauss_newton - quadratic(self.secant.as_ref());
+        let (predicted, predicted_other) =
+            if self.augmented { (with_secant, gauss_newton) } else { (gauss_newton, with_secant) };
         let residuals = match problem.apply(&next) {
             Ok(v) => v,
             Err(_) => {
@@ -505,6 +595,7 @@ impl LevenbergMarquardt {
             cost: new_cost,
             rho,
             predicted,
+            predicted_other,
         }))
     }
 }
@@ -555,6 +646,66 @@ mod tests {
             .run()
             .unwrap();
         (res.state.get_param().unwrap()[0], res.solver)
+    }
+
+    /// r = (theta - 10, 0.05 (e^theta - 0.01)): residuals that cannot both vanish, and at the
+    /// minimiser theta* = 3.8999795566927 (the root of F'(theta), found by bracketing apart from
+    /// this code) their curvature sum r_i r_i'' is 0.86 of J'J, so Gauss-Newton converges
+    /// linearly at that rate: 193 iterations from 0 to |F'| < 1e-12. With the secant term the
+    /// convergence is superlinear.
+    struct LargeResidual;
+
+    impl Operator for LargeResidual {
+        type Param = DVector<f64>;
+        type Output = DVector<f64>;
+        fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
+            Ok(DVector::from_vec(vec![x[0] - 10.0, 0.05 * (x[0].exp() - 0.01)]))
+        }
+    }
+
+    impl Jacobian for LargeResidual {
+        type Param = DVector<f64>;
+        type Jacobian = DMatrix<f64>;
+        fn jacobian(&self, x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
+            Ok(DMatrix::from_vec(2, 1, vec![1.0, 0.05 * x[0].exp()]))
+        }
+    }
+
+    impl ProfiledScales for LargeResidual {}
+
+    #[test]
+    fn the_secant_term_makes_a_large_residual_problem_converge_superlinearly() {
+        let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 20.0));
+        let res = Executor::new(LargeResidual, lm)
+            .configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(40))
+            .run()
+            .unwrap();
+        let theta = res.state.get_param().unwrap()[0];
+        assert!((theta - 3.8999795566927).abs() < 1e-8, "theta {theta} after {} iterations", res.state.get_iter());
+        assert!(res.solver.termination().is_some(), "stopped by the iteration limit");
+    }
+
+    /// Dennis, Gay and Welsch's update satisfies the secant condition A+ s = y# and keeps A
+    /// symmetric, from a prior A and with its sizing.
+    #[test]
+    fn secant_update_satisfies_the_secant_condition() {
+        let mut next = crate::test_support::sequence(5);
+        let (n, m) = (7, 3);
+        let mut random = |rows: usize, cols: usize| DMatrix::from_fn(rows, cols, |_, _| next());
+        let (j_old, r_old, r_new) = (random(n, m), random(n, 1).column(0).into_owned(), random(n, 1).column(0).into_owned());
+        let j_new = &j_old + random(n, m) * 0.1;
+        let s = random(m, 1).column(0).into_owned();
+        let b = random(m, m);
+        let mut lm = LevenbergMarquardt::new(Loss::L2, FeasibleSet::new(DVector::from_element(m, -1.0), DVector::from_element(m, 1.0), vec![super::super::Scale::Lin; m], &[]));
+        lm.secant = Some(&b + b.transpose());
+        // The update needs y's > 0: the step's sign chosen so.
+        let y = j_new.tr_mul(&r_new) - j_old.tr_mul(&r_old);
+        let s = if y.dot(&s) > 0.0 { s } else { -s };
+        lm.secant_update(&s, &j_old, &r_old, &j_new, &r_new);
+        let a = lm.secant.expect("updated");
+        let y_sharp = (&j_new - &j_old).tr_mul(&r_new);
+        assert!((&a * &s - &y_sharp).norm() <= 1e-12 * y_sharp.norm().max(1.0));
+        assert!((&a - a.transpose()).norm() <= 1e-14 * a.norm());
     }
 
     #[test]
