@@ -99,8 +99,10 @@ impl ResidualModel for Joint<'_> {
 /// Boehm from its nominal point, one start: the hierarchical fit ends where the joint one does.
 /// Both stop at a relative objective change of 1e-10 of F (about 5e3, so 5e-7 in F = 2 (-ln L)
 /// + const), which leaves a parameter within sqrt(5e-7) ~ 1e-3 standard errors of the
-/// minimum; 0.01 standard errors allows a few such steps. The hierarchical fit needs fewer LM
-/// iterations (the joint one spends most of its iterations on the sigmas' half curvature).
+/// minimum; 0.01 standard errors allows a few such steps. The hierarchical fit needs no more LM
+/// iterations: J'J gives the joint iteration's sigmas half their curvature (the error-model
+/// residual's own curvature supplies the rest), which LM's secant term now recovers, so that
+/// both take 8 here.
 #[test]
 fn hierarchical_and_joint_fits_reach_the_same_optimum() {
     let problem = load("Boehm_JProteomeRes2014");
@@ -116,7 +118,7 @@ fn hierarchical_and_joint_fits_reach_the_same_optimum() {
     }
     assert!((hierarchical.best.objective - joint.best.objective).abs() <= 1e-9 * joint.best.objective);
     assert!(
-        hierarchical.counters.iterations < joint.counters.iterations,
+        hierarchical.counters.iterations <= joint.counters.iterations,
         "{} vs {} iterations",
         hierarchical.counters.iterations,
         joint.counters.iterations

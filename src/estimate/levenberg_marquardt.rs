@@ -484,7 +484,8 @@ impl LevenbergMarquardt {
         }
     }
 
-    /// Dennis, Gay and Welsch's update of A (NL2SOL, ACM TOMS 7, 1981, eq. (3.1)-(3.4)): with
+    /// Dennis, Gay and Welsch's update of A (NL2SOL, "An adaptive nonlinear least-squares
+    /// algorithm", ACM TOMS 7, 1981): with
     /// s the step, y = J_new' r_new - J_old' r_old the gradient's change and
     /// y# = (J_new - J_old)' r_new what the residuals' own curvature did along s,
     /// A+ = tA + ((y# - tA s) y' + y (y# - tA s)') / y's - ((y# - tA s)'s) y y' / (y's)^2,
@@ -550,8 +551,7 @@ impl LevenbergMarquardt {
         }
         // The augmented model only where it is convex at the current damping: an A that needs
         // more would shorten the step to nothing (NL2SOL falls back to Gauss-Newton there too).
-        if self.augmented {
-            let term = self.model_term().expect("the augmented model has A");
+        if let (true, Some(term)) = (self.augmented, self.model_term()) {
             if definite_damping(&jw, &term, &self.d_scale) > self.lambda {
                 self.augmented = false;
             }
