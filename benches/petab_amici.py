@@ -29,7 +29,9 @@ venv's bin/, which must be on PATH). Then, from the project root, after cargo bu
     PATH=$VENV/bin:$PATH python benches/petab_amici.py [--repeat 5] [--starts 20]
         [--problems Boehm_JProteomeRes2014 ...] [--no-fit | --fit PROBLEM ...] [--build DIR]
 
-It prints one Markdown table per measure (the tables of benches/README.md, section 11).
+It prints one Markdown table per measure (the tables of benches/README.md, section 11), and
+each problem's figures as one JSON line on stderr (with pyPESTO's best start's parameters,
+`fit_best_x`, in PEtab's parameterScale).
 """
 
 import argparse
@@ -182,6 +184,9 @@ def amici_side(name, repeat, starts, fit, build):
         out["fit_s"] = time.perf_counter() - start
         out["fit_cpu_s"] = time.process_time() - cpu_start
         finals = [float(r.fval) for r in result.optimize_result.list if np.isfinite(r.fval)]
+        # The best start's parameters (PEtab's parameterScale), to start ident from pyPESTO's optimum.
+        best = min(result.optimize_result.list, key=lambda r: r.fval if np.isfinite(r.fval) else np.inf)
+        out["fit_best_x"] = {k: float(v) for k, v in zip(pproblem.x_names, best.x)}
         out.update(fit_best=min(finals), fit_finals=finals, fit_failed=starts - len(finals),
                    gradients=sum(int(getattr(r, "n_grad", 0) or 0) for r in result.optimize_result.list))
     return out

@@ -383,13 +383,18 @@ fn residual_model<'p>(
         .with_warm_up()
 }
 
-/// The most steps one integration of a start may take. An evaluation of the shipped problems
-/// takes at most a few thousand (Brannmark_JBC2010's eight pre-equilibrated experiments about
-/// 600 each, Elowitz_Nature2000's oscillator 200 to 900); far from the fit a start can meet
-/// parameters where the model is so stiff or fast that one integration takes millions, and
-/// that start then held a whole fit for more than ten minutes. Over the limit the evaluation
-/// fails: a rejected step, or the start's failure when it is its first.
-const FIT_MAX_STEPS: usize = 50_000;
+/// The most steps one integration of a start may take (a steady state's search counts as one).
+/// An evaluation of the shipped problems takes at most a few thousand (Brannmark_JBC2010's eight
+/// pre-equilibrated experiments about 600 each, Elowitz_Nature2000's oscillator 200 to 900); far
+/// from the fit a start meets parameters where the model is so stiff or fast that one
+/// integration would take millions, and each such trial point is a rejected step whatever it
+/// costs. Over the limit the evaluation fails: a rejected step, or the start's failure when it
+/// is its first. Measured on Brannmark_JBC2010's 20 starts (seed 1, one thread): with 50000 the
+/// two starts that end at the damping limit took 1.16 and 0.69 million steps, 39 and 27 s of
+/// the fit's 112 s, and the start that failed took 14 s before its first full-accuracy evaluation
+/// failed; with 10000 (AMICI's default too) 12 and 17 s, the fit 83 s, the failed start a fit
+/// (-ln L 254.8), one of the two at 182.5 instead of 250.5, the other sixteen at the same -ln L.
+const FIT_MAX_STEPS: usize = 10_000;
 
 /// The problem's residuals as the estimator sees them, with each experiment's integrator: the
 /// problem's choice, or for "auto" the stiffness analysis at the initial values (which also goes

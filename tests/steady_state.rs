@@ -240,6 +240,26 @@ fn a_nonlinear_conserved_quantity_goes_by_integration() {
     assert!(state.stats.steps > 0 && state.conserved.is_empty(), "{:?}", state.stats);
 }
 
+/// The step limit holds for the search as a whole, not for each of its horizons: x' = 1 over
+/// horizons 1, 10, .. 1e4 is five integrations from the start, so a limit one short of their
+/// total fails with too many steps where a limit per integration (each far below the total)
+/// would have let every horizon run and ended without a steady state.
+#[test]
+fn the_step_limit_spans_all_horizons() {
+    let scratch = Scratch::new("ss-budget");
+    let problem = model(&scratch, "{ x = 0.0 }", "{ c = 1.0 }", r#"{ x = "c" }"#);
+    let model = problem.experiments[0].model.as_ref();
+    let options = SteadyStateOptions { max_time: 1e4, ..SteadyStateOptions::default() };
+    let free = steady_state(model, &[1.0], &[0.0], None, &options).unwrap_err();
+    assert!(matches!(free.reason, FailureReason::NoSteadyState { .. }), "{free}");
+    let total = free.stats.steps + free.stats.rejected_steps;
+    assert!(total >= 5, "{:?}", free.stats);
+    let limited = SteadyStateOptions { max_steps: total - 1, ..options };
+    let e = steady_state(model, &[1.0], &[0.0], None, &limited).unwrap_err();
+    assert!(matches!(e.reason, FailureReason::TooManySteps(_)), "{e}");
+    assert!(e.stats.steps + e.stats.rejected_steps <= total - 1, "{:?}", e.stats);
+}
+
 /// A system without a steady state (x' = 1) is an error after the longest horizon, not a hang,
 /// and so are bad inputs.
 #[test]

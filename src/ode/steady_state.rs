@@ -76,6 +76,9 @@ pub struct SteadyStateOptions {
     pub max_time: f64,
     /// The integrator of the fallback (the approach to a steady state is usually stiff).
     pub method: Method,
+    /// The most steps, accepted and rejected, the integrations may take together: the horizons
+    /// grow tenfold from the start each time, so a limit per integration would let a search
+    /// that is not converging take up to thirteen times as many.
     pub max_steps: usize,
 }
 
@@ -295,8 +298,10 @@ impl Work<'_> {
         IntegrationError { t, reason, stats: self.stats }
     }
 
+    /// The integrators' options, with the steps the search has left.
     fn solver_options(&self) -> SolverOptions {
-        SolverOptions { rtol: self.options.rtol, atol: self.options.atol, max_steps: self.options.max_steps, ..SolverOptions::default() }
+        let taken = self.stats.steps + self.stats.rejected_steps;
+        SolverOptions { rtol: self.options.rtol, atol: self.options.atol, max_steps: self.options.max_steps.saturating_sub(taken), ..SolverOptions::default() }
     }
 
     fn rhs(&mut self, x: &[f64]) -> Vec<f64> {
@@ -558,8 +563,12 @@ impl Work<'_> {
     fn integrate_to(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>, horizon: f64) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
         let n = start.len();
         let t_out = [self.options.t0 + horizon];
+        let options = self.solver_options();
+        if options.max_steps == 0 {
+            return Err(self.fail(self.options.t0, FailureReason::TooManySteps(self.options.max_steps)));
+        }
         let problem = OdeProblem { model: self.model, p: self.p, t0: self.options.t0, x0: start, t_out: &t_out, sensitivities: seeds };
-        let trajectory = simulate(&problem, self.options.method, &self.solver_options()).map_err(|mut e| {
+        let trajectory = simulate(&problem, self.options.method, &options).map_err(|mut e| {
             e.stats += self.stats;
             e
         })?;
