@@ -6,7 +6,7 @@ mod common;
 use common::Scratch;
 
 /// x' = -k x with dopri5 forced: explicit steps are bounded by stability, h <= 3.3 / k, so
-/// k = 1e9 over t in [0, 5] needs about 1.5e9 steps, far beyond the fit's 50000, while k = 1
+/// k = 1e9 over t in [0, 5] needs about 1.5e9 steps, far beyond the fit's 10000, while k = 1
 /// needs a few dozen. Start 0 begins at k = 1e9: its first evaluation fails and the start is
 /// recorded as failed with the step limit as its reason; the drawn starts that land where
 /// integration is cheap reach the truth k = 1 of the noise-free data.
@@ -51,9 +51,9 @@ seed = 1
         Err(e) => e.clone(),
         Ok(f) => panic!("start 0 ended at {}", f.objective),
     };
-    assert!(reason.contains("50000"), "{reason}");
+    assert!(reason.contains("10000"), "{reason}");
     let k = run.estimate.best.p[0];
     assert!((k - 1.0).abs() < 1e-6, "k = {k}");
-    // Each failed evaluation stops at 50000 steps of a one-state model: milliseconds.
+    // Each failed evaluation stops at 10000 steps of a one-state model: milliseconds.
     eprintln!("{} of 8 starts failed; {:.2} s", ms.failed, started.elapsed().as_secs_f64());
 }
