@@ -379,11 +379,12 @@ fn residual_model<'p>(
     ProblemResiduals::new(problem, methods.to_vec(), differentiation)
         .interpolating_stiff(interpolate_stiff.to_vec())
         .with_adjoint(gradient == GradientKind::Adjoint)
-        .with_max_steps(FIT_MAX_STEPS)
+        .with_max_steps(fit_max_steps(problem.solver.rtol))
         .with_warm_up()
 }
 
-/// The most steps one integration of a start may take (a steady state's search counts as one).
+/// The most steps one integration of a start may take at rtol 1e-8 and looser (a steady state's
+/// search counts as one; `fit_max_steps` for tighter tolerances).
 /// An evaluation of the shipped problems takes at most a few thousand (Brannmark_JBC2010's eight
 /// pre-equilibrated experiments about 600 each, Elowitz_Nature2000's oscillator 200 to 900); far
 /// from the fit a start meets parameters where the model is so stiff or fast that one
@@ -395,6 +396,14 @@ fn residual_model<'p>(
 /// failed; with 10000 (AMICI's default too) 12 and 17 s, the fit 83 s, the failed start a fit
 /// (-ln L 254.8), one of the two at 182.5 instead of 250.5, the other sixteen at the same -ln L.
 const FIT_MAX_STEPS: usize = 10_000;
+
+/// The step limit at `rtol`: `FIT_MAX_STEPS`, raised for a tolerance tighter than 1e-8 as the
+/// steps of a fifth-order method grow, by (1e-8 / rtol)^(1/5). ex5 (dopri5) takes 1936 steps at
+/// its rtol 1e-8 and 12088 at 1e-12, 6.2 times as many where the rule allows 6.3.
+fn fit_max_steps(rtol: f64) -> usize {
+    let growth = (1e-8 / rtol).powf(0.2).max(1.0);
+    (FIT_MAX_STEPS as f64 * growth).min(5e6) as usize
+}
 
 /// The problem's residuals as the estimator sees them, with each experiment's integrator: the
 /// problem's choice, or for "auto" the stiffness analysis at the initial values (which also goes
@@ -576,6 +585,15 @@ fn noise_groups(problem: &Problem, slots: &[objective::Slot]) -> Option<NoiseGro
 mod tests {
     use super::*;
     use estimate::Method::{Lbfgs, Lm};
+
+    /// 10000 down to rtol 1e-8; at 1e-12 (1e4 tighter) 10^(4/5) = 6.31 times that.
+    #[test]
+    fn the_step_limit_grows_with_a_tighter_tolerance() {
+        assert_eq!(fit_max_steps(1e-6), 10_000);
+        assert_eq!(fit_max_steps(1e-8), 10_000);
+        let tight = fit_max_steps(1e-12);
+        assert!((63_000..63_200).contains(&tight), "{tight}");
+    }
 
     /// Every combination of `[fit] method` and `gradient` (given or not) resolves as the
     /// documentation of `choose_optimiser` and SPEC.md say; only lm with the adjoint is refused.
