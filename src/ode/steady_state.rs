@@ -76,9 +76,10 @@ pub struct SteadyStateOptions {
     pub max_time: f64,
     /// The integrator of the fallback (the approach to a steady state is usually stiff).
     pub method: Method,
-    /// The most steps, accepted and rejected, the integrations may take together: the horizons
-    /// grow tenfold from the start each time, so a limit per integration would let a search
-    /// that is not converging take up to thirteen times as many.
+    /// The most steps, accepted and rejected, one search over the horizons may take (the
+    /// states', and where they are integrated the sensitivities', each): the horizons grow
+    /// tenfold from the start each time, so a limit per integration would let a search that
+    /// is not converging take up to thirteen times as many.
     pub max_steps: usize,
 }
 
@@ -237,7 +238,7 @@ pub fn steady_state_gradient(
         Route::Integration { horizon } => {
             let t_out = [options.t0 + horizon];
             let problem = OdeProblem { model, p, t0: options.t0, x0: x_start, t_out: &t_out, sensitivities: None };
-            let (trajectory, tape) = simulate_for_adjoint(&problem, options.method, &work.solver_options())?;
+            let (trajectory, tape) = simulate_for_adjoint(&problem, options.method, &work.solver_options(options.max_steps))?;
             work.stats += trajectory.stats;
             let mut mu = vec![0.0; model.info().n_outputs()];
             mu[..n].copy_from_slice(dphi_dx);
@@ -298,10 +299,13 @@ impl Work<'_> {
         IntegrationError { t, reason, stats: self.stats }
     }
 
-    /// The integrators' options, with the steps the search has left.
-    fn solver_options(&self) -> SolverOptions {
-        let taken = self.stats.steps + self.stats.rejected_steps;
-        SolverOptions { rtol: self.options.rtol, atol: self.options.atol, max_steps: self.options.max_steps.saturating_sub(taken), ..SolverOptions::default() }
+    /// The integrators' options, with at most `max_steps` steps.
+    fn solver_options(&self, max_steps: usize) -> SolverOptions {
+        SolverOptions { rtol: self.options.rtol, atol: self.options.atol, max_steps, ..SolverOptions::default() }
+    }
+
+    fn steps_taken(&self) -> usize {
+        self.stats.steps + self.stats.rejected_steps
     }
 
     fn rhs(&mut self, x: &[f64]) -> Vec<f64> {
@@ -546,8 +550,9 @@ impl Work<'_> {
     /// rates, with seeds) are within the tolerance: the horizon, the state and the sensitivities.
     fn integrate(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>, first: f64) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
         let mut horizon = first.min(self.options.max_time);
+        let limit = self.steps_taken().saturating_add(self.options.max_steps);
         loop {
-            let (rate, x, s) = self.integrate_to(start, seeds, horizon)?;
+            let (rate, x, s) = self.integrate_to(start, seeds, horizon, limit.saturating_sub(self.steps_taken()))?;
             if rate <= 1.0 {
                 return Ok((horizon, x, s));
             }
@@ -560,11 +565,11 @@ impl Work<'_> {
 
     /// One integration from `start` to `t0 + horizon`: the largest weighted norm of the rates
     /// (f, and each sensitivity's), the state and the sensitivities there.
-    fn integrate_to(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>, horizon: f64) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
+    fn integrate_to(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>, horizon: f64, max_steps: usize) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
         let n = start.len();
         let t_out = [self.options.t0 + horizon];
-        let options = self.solver_options();
-        if options.max_steps == 0 {
+        let options = self.solver_options(max_steps);
+        if max_steps == 0 {
             return Err(self.fail(self.options.t0, FailureReason::TooManySteps(self.options.max_steps)));
         }
         let problem = OdeProblem { model: self.model, p: self.p, t0: self.options.t0, x0: start, t_out: &t_out, sensitivities: seeds };
