@@ -240,16 +240,21 @@ fn a_nonlinear_conserved_quantity_goes_by_integration() {
     assert!(state.stats.steps > 0 && state.conserved.is_empty(), "{:?}", state.stats);
 }
 
-/// The step limit holds for the search as a whole, not for each of its horizons: x' = 1 over
-/// horizons 1, 10, .. 1e4 is five integrations from the start, so a limit one short of their
-/// total fails with too many steps where a limit per integration (each far below the total)
-/// would have let every horizon run and ended without a steady state.
+/// x' = c (c = 1), which has no steady state, searched up to the horizon 1e4.
+fn constant_growth(scratch: &Scratch) -> (Problem, SteadyStateOptions) {
+    let problem = model(scratch, "{ x = 0.0 }", "{ c = 1.0 }", r#"{ x = "c" }"#);
+    (problem, SteadyStateOptions { max_time: 1e4, ..SteadyStateOptions::default() })
+}
+
+/// The step limit holds for the search over the horizons as a whole, not for each horizon:
+/// x' = 1 over horizons 1, 10, .. 1e4 is five integrations from the start, so a limit one short
+/// of their total fails with too many steps where a limit per integration (each far below the
+/// total) would have let every horizon run and ended without a steady state.
 #[test]
 fn the_step_limit_spans_all_horizons() {
     let scratch = Scratch::new("ss-budget");
-    let problem = model(&scratch, "{ x = 0.0 }", "{ c = 1.0 }", r#"{ x = "c" }"#);
+    let (problem, options) = constant_growth(&scratch);
     let model = problem.experiments[0].model.as_ref();
-    let options = SteadyStateOptions { max_time: 1e4, ..SteadyStateOptions::default() };
     let free = steady_state(model, &[1.0], &[0.0], None, &options).unwrap_err();
     assert!(matches!(free.reason, FailureReason::NoSteadyState { .. }), "{free}");
     let total = free.stats.steps + free.stats.rejected_steps;
@@ -265,9 +270,8 @@ fn the_step_limit_spans_all_horizons() {
 #[test]
 fn no_steady_state_is_an_error() {
     let scratch = Scratch::new("ss-none");
-    let problem = model(&scratch, "{ x = 0.0 }", "{ c = 1.0 }", r#"{ x = "c" }"#);
+    let (problem, options) = constant_growth(&scratch);
     let model = problem.experiments[0].model.as_ref();
-    let options = SteadyStateOptions { max_time: 1e4, ..SteadyStateOptions::default() };
     let e = steady_state(model, &[1.0], &[0.0], None, &options).unwrap_err();
     assert!(matches!(e.reason, FailureReason::NoSteadyState { .. }), "{e}");
     // Bad shapes and values are errors as values too.

@@ -568,10 +568,10 @@ impl Work<'_> {
     fn integrate_to(&mut self, start: &[f64], seeds: Option<&SensitivitySeeds>, horizon: f64, max_steps: usize) -> Result<(f64, Vec<f64>, Vec<Vec<f64>>), IntegrationError> {
         let n = start.len();
         let t_out = [self.options.t0 + horizon];
-        let options = self.solver_options(max_steps);
         if max_steps == 0 {
             return Err(self.fail(self.options.t0, FailureReason::TooManySteps(self.options.max_steps)));
         }
+        let options = self.solver_options(max_steps);
         let problem = OdeProblem { model: self.model, p: self.p, t0: self.options.t0, x0: start, t_out: &t_out, sensitivities: seeds };
         let trajectory = simulate(&problem, self.options.method, &options).map_err(|mut e| {
             e.stats += self.stats;
