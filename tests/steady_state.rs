@@ -159,6 +159,25 @@ fn michaelis_menten_from_far_away_by_integration_then_newton() {
     assert!(state.stats.steps > 0 && state.stats.newton_iterations > 0, "{:?}", state.stats);
 }
 
+/// x' = k (2 - x^3) with k = 1e8: J = -3k x^2 is 0 at the start x = 0 (Newton cannot begin) and
+/// -4.8e8 at the steady state 2^(1/3), which no double hits exactly: rounding alone leaves
+/// |f| >= k |2 - x^3| of about 1e-7 there, hundreds of times the weights atol + rtol x (1.3e-10),
+/// so the rates at the horizons' ends never pass the rate test, while the Newton step from the
+/// integration's end, |f / J| of about 1e-16, is far inside the tolerance. The search ends
+/// there, at the closed form.
+#[test]
+fn a_fast_mode_ends_the_search_one_newton_step_from_the_steady_state() {
+    let scratch = Scratch::new("ss-fast");
+    let problem = model(&scratch, "{ x = 0.0 }", "{ k = 1e8 }", r#"{ x = "k*(2 - x^3)" }"#);
+    let model = problem.experiments[0].model.as_ref();
+    let options = SteadyStateOptions { rtol: 1e-10, atol: 1e-14, max_time: 1e4, ..SteadyStateOptions::default() };
+    let state = steady_state(model, &[1e8], &[0.0], None, &options).unwrap_or_else(|e| panic!("{e}"));
+    let want = 2f64.powf(1.0 / 3.0);
+    assert!((state.x[0] - want).abs() <= 1e-10 * want, "{} against {want}", state.x[0]);
+    assert!(matches!(state.route, Route::IntegrationThenNewton { .. }), "{:?}", state.route);
+    assert!(state.stats.steps > 0, "{:?}", state.stats);
+}
+
 /// A <-> B (A' = -k1 A + k2 B, B' = -A'): J is singular, A + B = T is conserved, and
 /// A = T k2 / (k1 + k2), B = T k1 / (k1 + k2) depends on the start through T. The conserved
 /// combination is found from J and f_p, and the bordered Newton gives the steady state from the

@@ -8,8 +8,10 @@
 //! distance left to the steady state, within the tolerances, and taking it leaves an error of
 //! its square. Where Newton fails (a start far from the steady state, where the linearisation
 //! points the wrong way), the system is integrated from the start over horizons growing tenfold
-//! until the weighted norm of f is at most one (CVODES's and AMICI's test of a steady state),
-//! and Newton starts again from there.
+//! until the weighted norm of f is at most one (CVODES's and AMICI's test of a steady state)
+//! or a single Newton step from the horizon's end is within the tolerance (a fast mode keeps f
+//! above the first test where the state already is within the tolerance of the steady state:
+//! `one_newton_step_away`), and Newton starts again from there.
 //!
 //! Sensitivities. Where J is regular, the steady state is isolated and independent of the start:
 //! the implicit-function theorem gives `dx/dp = -J^-1 f_p dp` per direction (zero for a
@@ -377,6 +379,11 @@ impl Work<'_> {
     /// Damped Newton from `start`, on f(x) = 0 alone, or bordered by the conserved totals
     /// `W^T x = W^T x_start` (which then stay exact along the iterates).
     fn newton(&mut self, start: &[f64], conservation: Option<&Conservation>) -> Newton {
+        self.newton_iterations(start, conservation, self.options.max_newton_iterations)
+    }
+
+    /// `newton` with at most `iterations` iterations.
+    fn newton_iterations(&mut self, start: &[f64], conservation: Option<&Conservation>, iterations: usize) -> Newton {
         let n = start.len();
         let w: &[Vec<f64>] = conservation.map_or(&[], |c| &c.w);
         let mut x = start.to_vec();
@@ -384,7 +391,7 @@ impl Work<'_> {
         if f.iter().any(|v| !v.is_finite()) {
             return Newton::Failed;
         }
-        for _ in 0..self.options.max_newton_iterations {
+        for _ in 0..iterations {
             self.stats.newton_iterations += 1;
             let Ok(mut b) = self.bordered_matrix(&x, w, false) else { return Newton::Failed };
             let mut step: Vec<f64> = f.iter().map(|v| -v).collect();
@@ -556,10 +563,43 @@ impl Work<'_> {
             if rate <= 1.0 {
                 return Ok((horizon, x, s));
             }
+            if seeds.is_none() {
+                if let Some(steady) = self.one_newton_step_away(&x, start)? {
+                    return Ok((horizon, steady, s));
+                }
+            }
             if horizon >= self.options.max_time {
                 return Err(self.fail(self.options.t0 + horizon, FailureReason::NoSteadyState { rate }));
             }
             horizon = (horizon * 10.0).min(self.options.max_time);
+        }
+    }
+
+    /// The steady state one Newton step from `x` (bordered by the conserved totals of `x_start`
+    /// where J is singular), when that step is within the tolerance: x then lies within the
+    /// tolerance of a steady state. The rate test alone cannot always see it: f = J (x - x_ss),
+    /// so a fast mode turns the integration's own error (about rtol |x|) into rates |J| times
+    /// the tolerance, and rounding alone leaves rates of |J| 1e-16 / rtol. Measured on
+    /// Brannmark_JBC2010 at a start drawn in its box (rtol 1e-8): the rates at the ends of
+    /// the horizons 1e3 .. 1e12 stayed between 1.1 and 13 times the tolerance, and the start
+    /// failed with no steady state. One step only, so that the search never jumps to another
+    /// steady state than the one the integration approaches.
+    fn one_newton_step_away(&mut self, x: &[f64], x_start: &[f64]) -> Result<Option<Vec<f64>>, IntegrationError> {
+        match self.newton_iterations(x, None, 1) {
+            Newton::Converged(steady) => Ok(Some(steady)),
+            Newton::Failed => Ok(None),
+            Newton::Singular => {
+                let Some(w) = self.conserved_combinations(x)? else { return Ok(None) };
+                if !self.conserves(&w, x_start)? {
+                    return Ok(None);
+                }
+                let totals = w.iter().map(|wk| dot(wk, x_start)).collect();
+                let conservation = Conservation { w, totals };
+                match self.newton_iterations(x, Some(&conservation), 1) {
+                    Newton::Converged(steady) if self.conserves(&conservation.w, &steady)? => Ok(Some(steady)),
+                    _ => Ok(None),
+                }
+            }
         }
     }
 
