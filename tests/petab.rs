@@ -3,6 +3,9 @@
 //! input (a missing table, unknown ids, unknown symbols, malformed numbers), each one line on
 //! stderr naming the file and the row, exit 1.
 
+mod common;
+
+use common::Scratch;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -85,15 +88,11 @@ obs_a\tc1\t0.5\t1.2\t\tnoise_c1
 obs_b\tc1\t3\t1.4\t3\t
 ";
 
-fn folder(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("ident-petab-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-/// Writes the problem with `edit` applied to (file name, text) of each file.
-fn problem(name: &str, edit: &dyn Fn(&str, &str) -> String) -> PathBuf {
-    let dir = folder(name);
+/// Writes the problem with `edit` applied to (file name, text) of each file, in a scratch folder
+/// that goes when the first value does.
+fn problem(name: &str, edit: &dyn Fn(&str, &str) -> String) -> (Scratch, PathBuf) {
+    let scratch = Scratch::new(&format!("petab-{name}"));
+    let dir = scratch.0.clone();
     for (file, text) in [
         ("model.xml", MODEL),
         ("problem.yaml", YAML),
@@ -104,7 +103,7 @@ fn problem(name: &str, edit: &dyn Fn(&str, &str) -> String) -> PathBuf {
     ] {
         std::fs::write(dir.join(file), edit(file, text)).unwrap();
     }
-    dir.join("problem.yaml")
+    (scratch, dir.join("problem.yaml"))
 }
 
 fn ident(args: &[&str]) -> Output {
@@ -119,7 +118,7 @@ fn a_of(t: f64, a0: f64, b0: f64, k1: f64, k2: f64) -> f64 {
 
 #[test]
 fn the_likelihood_is_the_closed_form_with_every_constant() {
-    let yaml = problem("closed-form", &|_, t| t.to_string());
+    let (_scratch, yaml) = problem("closed-form", &|_, t| t.to_string());
     let out = yaml.with_file_name("sim.tsv");
     let run = ident(&["simulate", yaml.to_str().unwrap(), "--json", "--out", out.to_str().unwrap()]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
@@ -174,7 +173,7 @@ fn the_likelihood_is_the_closed_form_with_every_constant() {
 #[test]
 fn objective_priors_add_minus_their_log_density() {
     // A normal prior on k1 (natural value) and a parameterScaleNormal on k2's ln.
-    let yaml = problem("priors", &|file, t| {
+    let (_scratch, yaml) = problem("priors", &|file, t| {
         if file != "parameters.tsv" {
             return t.to_string();
         }
@@ -204,7 +203,7 @@ fn objective_priors_add_minus_their_log_density() {
 /// Runs `simulate` on a problem with one file edited; returns stderr after checking exit 1
 /// and a single line.
 fn fails(name: &str, file: &str, edit: &dyn Fn(&str) -> String) -> String {
-    let yaml = problem(name, &|f, t| if f == file { edit(t) } else { t.to_string() });
+    let (_scratch, yaml) = problem(name, &|f, t| if f == file { edit(t) } else { t.to_string() });
     let run = ident(&["simulate", yaml.to_str().unwrap(), "--json"]);
     let stderr = String::from_utf8_lossy(&run.stderr).to_string();
     assert_eq!(run.status.code(), Some(1), "{name}: {stderr}");
@@ -250,7 +249,7 @@ fn a_malformed_number_names_row_and_column() {
 
 #[test]
 fn a_toml_problem_wraps_a_petab_one() {
-    let yaml = problem("wrapper", &|_, t| t.to_string());
+    let (_scratch, yaml) = problem("wrapper", &|_, t| t.to_string());
     let toml = yaml.with_file_name("wrapper.toml");
     std::fs::write(&toml, "name = \"wrapped\"\n[petab]\nproblem = \"problem.yaml\"\n[solver]\nrtol = 1e-10\natol = 1e-12\n").unwrap();
     let direct = ident(&["simulate", yaml.to_str().unwrap(), "--json"]);
@@ -360,7 +359,7 @@ fn hand_objective(v: &Variant, theta: &[f64]) -> f64 {
     total
 }
 
-fn variant_problem(v: &Variant, name: &str) -> PathBuf {
+fn variant_problem(v: &Variant, name: &str) -> (Scratch, PathBuf) {
     problem(name, &|file, t| match file {
         "observables.tsv" => t
             .replace("obs_a\tA\tlin\t0.1 * noiseParameter1_obs_a\tnormal", &format!("obs_a\tA\t{}\t0.1 * noiseParameter1_obs_a + 0.02 * A\t{}", v.a.0, v.a.1))
@@ -430,7 +429,7 @@ fn gradients_match_differences(
 #[test]
 fn the_squares_form_is_the_objective_written_out_and_so_are_its_gradients() {
     for (n, v) in VARIANTS.iter().enumerate() {
-        let yaml = variant_problem(v, &format!("squares-{n}"));
+        let (_scratch, yaml) = variant_problem(v, &format!("squares-{n}"));
         let problem = ident::problem::Problem::load(&yaml).unwrap_or_else(|e| panic!("{}: {e}", v.prior));
         let (model, _, _) = ident::fit::residuals(&problem, ident::objective::Differentiation::Forward).unwrap();
         let names: Vec<&str> = problem.estimated().iter().map(|q| q.name.as_str()).collect();
@@ -501,7 +500,7 @@ fn steady_nllh(theta: &[f64]) -> f64 {
 
 #[test]
 fn steady_state_data_sit_at_the_conditions_steady_states() {
-    let yaml = problem("steady", &|file, t| {
+    let (_scratch, yaml) = problem("steady", &|file, t| {
         if file == "measurements.tsv" { format!("{t}obs_a\tc0\tinf\t0.45\t\t1\nobs_a\tc1\tinf\t0.7\t\tnoise_c1\n") } else { t.to_string() }
     });
     let out = yaml.with_file_name("sim.tsv");
@@ -598,7 +597,7 @@ fn bad_yaml_a_missing_column_and_bad_priors_are_named() {
 /// the bounds in the optimiser's scale.
 #[test]
 fn initialization_priors_draw_the_starting_points() {
-    let yaml = problem("initialization", &|file, t| {
+    let (_scratch, yaml) = problem("initialization", &|file, t| {
         if file != "parameters.tsv" {
             return t.to_string();
         }
@@ -645,7 +644,7 @@ fn initialization_priors_draw_the_starting_points() {
 /// scale_b = 2 and 0.3 on the row whose scale is 3.
 #[test]
 fn a_noise_formula_reads_the_observables_placeholders() {
-    let yaml = problem("noise-reads-observable-parameter", &|file, t| {
+    let (_scratch, yaml) = problem("noise-reads-observable-parameter", &|file, t| {
         if file == "observables.tsv" { t.replace("log10\t0.2\tlaplace", "log10\t0.1 * observableParameter1_obs_b\tlaplace") } else { t.to_string() }
     });
     let run = ident(&["simulate", yaml.to_str().unwrap(), "--json"]);
