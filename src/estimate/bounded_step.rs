@@ -155,6 +155,14 @@ impl FeasibleSet {
         (lo, hi)
     }
 
+    /// True when the step from theta to next moved a log parameter the full `LOG_STEP_LIMIT`:
+    /// the step was cut short there, so its model wanted to go farther.
+    pub fn at_step_limit(&self, theta: &DVector<f64>, next: &DVector<f64>) -> bool {
+        (0..self.dim()).any(|k| {
+            self.scales[k] == Scale::Log10 && (next[k] - theta[k]).abs() >= LOG_STEP_LIMIT * (1.0 - 1e-9)
+        })
+    }
+
     /// The LM step from a feasible theta for the (already weighted) Jacobian `j`, residuals `r`,
     /// the second-order term `second_order` added to J'J (see the module documentation),
     /// scaling `d_scale` (Moré's D) and damping `lambda`; returns the new, feasible iterate.

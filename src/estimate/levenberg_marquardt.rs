@@ -66,6 +66,15 @@
 //! iterations, the same optima. l2 only: a robust loss's IRLS rows are not the residuals whose
 //! curvature A measures.
 //!
+//! ## Continuing a run
+//!
+//! A run can begin from another's [`Memory`], its damping and secant where it ended: the
+//! full-accuracy phase of a start continues the warm-up's run this way (`local_fit`). Begun
+//! afresh at tau's damping (1e-3), the full phase of Boehm_JProteomeRes2014's starts spent
+//! two or three rejected steps raising lambda back to the 0.02-0.06 the warm-up had ended
+//! with, then Gauss-Newton's linear rate until A was rebuilt: 169 full-phase iterations over
+//! 20 starts, 125 when continued.
+//!
 //! ## Requirements on the optimization problem
 //!
 //! The problem implements [`Operator`] (theta -> weighted residuals), [`Jacobian`]
@@ -83,7 +92,9 @@
 //! actual and predicted reductions are both <= tol_f F and whose gain ratio is at most 2
 //! (MINPACK's ftol test, all three conditions: a step on a plateau that gains a hundred times
 //! its tiny prediction is no sign of convergence, and ended the warm-up of 9 of
-//! Boehm_JProteomeRes2014's 20 starts at their first step). Damping limit: lambda
+//! Boehm_JProteomeRes2014's 20 starts at their first step), and which the log parameters'
+//! one-decade limit did not cut short (a cut step's model wanted to go farther: a slope too
+//! gentle to gain much per decade, not a minimum). Damping limit: lambda
 //! above 1e16 (no reduction possible at machine precision). The reason is kept in [`Termination`].
 //!
 //! ## References
@@ -191,6 +202,20 @@ pub struct LevenbergMarquardt {
     stop: Option<Termination>,
     accepted: usize,
     rejected: usize,
+    /// An earlier phase's damping and secant, taken by `init` instead of tau's rule.
+    carried: Option<Memory>,
+}
+
+/// What a run has learnt of the objective where it ended: its damping and NL2SOL's secant
+/// approximation A with the choice of model. A run continued from that point on a closer model
+/// of the same residuals (the full phase after the warm-up) starts from them: begun again at
+/// tau's damping it spent its first iterations in rejected steps raising lambda back to where
+/// the warm-up had left it, and rebuilt A from nothing.
+#[derive(Debug, Clone)]
+pub struct Memory {
+    lambda: f64,
+    secant: Option<DMatrix<f64>>,
+    augmented: bool,
 }
 
 impl LevenbergMarquardt {
@@ -214,7 +239,19 @@ impl LevenbergMarquardt {
             stop: None,
             accepted: 0,
             rejected: 0,
+            carried: None,
         }
+    }
+
+    /// Begins where an earlier run's `memory` left off (see [`Memory`]).
+    pub fn with_memory(mut self, memory: Memory) -> Self {
+        self.carried = Some(memory);
+        self
+    }
+
+    /// The damping and secant at the end of the run.
+    pub fn memory(&self) -> Memory {
+        Memory { lambda: self.lambda, secant: self.secant.clone(), augmented: self.augmented }
     }
 
     /// Initial damping factor tau, in (0, 1e6] (Madsen et al.: 1e-6 near the solution, up to 1).
@@ -379,6 +416,11 @@ where
             .map(|k| jw.column(k).norm_squared() / (self.d_scale[k] * self.d_scale[k]))
             .fold(0.0, f64::max);
         self.lambda = self.tau * diag_max.max(f64::MIN_POSITIVE);
+        if let Some(m) = self.carried.take() {
+            self.lambda = m.lambda;
+            self.secant = m.secant.filter(|a| a.nrows() == theta.len());
+            self.augmented = m.augmented && self.secant.is_some();
+        }
         self.nu = 2.0;
         let cost = self.loss.objective(r.as_slice());
         let g = self.gradient(&j, &r);
@@ -440,8 +482,14 @@ where
         self.nu = 2.0;
         let reduction = cost - trial.cost;
         // MINPACK's third condition, rho <= 2: a step that gained far more than its model
-        // predicted says the model is poor there, not that the objective has levelled off.
-        if reduction <= self.tol_objective * cost && trial.predicted <= self.tol_objective * cost && trial.rho <= 2.0 {
+        // predicted says the model is poor there, not that the objective has levelled off. Nor
+        // does a step the log parameters' step limit cut short: its model wanted to go farther,
+        // across a plateau (a start where the outputs saturate), not into a minimum.
+        if reduction <= self.tol_objective * cost
+            && trial.predicted <= self.tol_objective * cost
+            && trial.rho <= 2.0
+            && !self.feasible.at_step_limit(&theta, &trial.theta)
+        {
             self.stop = Some(Termination::ObjectiveTolerance);
         }
         let g = self.gradient(&j, &trial.residuals);
@@ -900,5 +948,56 @@ mod tests {
         let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-1e8, 1e8)).with_tol_gradient(1e-6).unwrap();
         let res = Executor::new(Plateau, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
         assert!((res.state.get_param().unwrap()[0] - 1e7).abs() <= 1e-3, "{:?}", res.state.get_param());
+    }
+
+    /// A second run from where a loose first run ended on `LargeResidual` (the warm-up, then
+    /// the full phase): begun from the first run's memory it has the secant's curvature from
+    /// its first step, where a fresh run takes Gauss-Newton's linear rate until A is rebuilt,
+    /// so it converges in fewer iterations (3 against 4 here).
+    #[test]
+    fn a_run_continued_from_an_earlier_runs_memory_keeps_its_damping_and_secant() {
+        let first = LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 20.0)).with_tol_objective(1e-3).unwrap();
+        let res = Executor::new(LargeResidual, first).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(40)).run().unwrap();
+        let (theta1, memory) = (res.state.get_param().unwrap().clone(), res.solver.memory());
+        assert!(memory.secant.is_some() && memory.augmented, "{memory:?}");
+        let second = |lm: LevenbergMarquardt| {
+            let res = Executor::new(LargeResidual, lm).configure(|s| s.param(theta1.clone()).max_iters(40)).run().unwrap();
+            (res.state.get_param().unwrap()[0], res.state.get_iter(), res.solver.steps())
+        };
+        let (fresh, fresh_iter, fresh_steps) = second(LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 20.0)));
+        let (carried, carried_iter, carried_steps) = second(LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 20.0)).with_memory(memory));
+        for theta in [fresh, carried] {
+            assert!((theta - 3.8999795566927).abs() < 1e-8, "theta {theta}");
+        }
+        assert!(carried_iter < fresh_iter, "carried {carried_iter} iterations {carried_steps:?}, fresh {fresh_iter} {fresh_steps:?}");
+    }
+
+    /// r = 0.04 theta - 1 for a log10 parameter theta: a slope so gentle that a one-decade
+    /// step from 0 gains 8 % of F, below a loose objective tolerance of 10 %, with a gain ratio
+    /// of 1 (the residual is linear). The step was cut short by the decade limit, though: the
+    /// minimum is 25 decades on, and LM goes there instead of stopping after the first step.
+    #[test]
+    fn a_step_cut_short_by_the_decade_limit_is_no_levelling_off() {
+        struct Gentle;
+        impl Operator for Gentle {
+            type Param = DVector<f64>;
+            type Output = DVector<f64>;
+            fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
+                Ok(DVector::from_element(1, 0.04 * x[0] - 1.0))
+            }
+        }
+        impl Jacobian for Gentle {
+            type Param = DVector<f64>;
+            type Jacobian = DMatrix<f64>;
+            fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
+                Ok(DMatrix::from_element(1, 1, 0.04))
+            }
+        }
+        impl ProfiledScales for Gentle {}
+        let log_box = FeasibleSet::new(DVector::from_element(1, -5.0), DVector::from_element(1, 40.0), vec![super::super::Scale::Log10], &[]);
+        let lm = LevenbergMarquardt::new(Loss::L2, log_box).with_tol_objective(0.1).unwrap();
+        let res = Executor::new(Gentle, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(60)).run().unwrap();
+        let theta = res.state.get_param().unwrap()[0];
+        assert!((theta - 25.0).abs() < 1e-6, "theta {theta} after {} iterations, {:?}", res.state.get_iter(), res.solver.termination());
     }
 }

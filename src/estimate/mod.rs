@@ -24,8 +24,8 @@
 //! ([`ResidualModel::warm_up`]; for ODE residuals, integration at a looser tolerance). Each start
 //! then runs in two phases: LM on the twin with loose stopping tolerances ([`WARM_UP_TOLERANCES`])
 //! takes the iterate from the start into the neighbourhood of a minimum, where the accuracy of
-//! the full model is first needed; LM on the full model continues from there with the normal
-//! tolerances, so everything reported (the minimum, its residuals, Jacobian and uncertainty) is
+//! the full model is first needed; LM on the full model continues from there (with the warm-up's
+//! damping and secant, `levenberg_marquardt::Memory`) with the normal tolerances, so everything reported (the minimum, its residuals, Jacobian and uncertainty) is
 //! at full accuracy. Far from a minimum a step's reduction of the objective dwarfs the twin's
 //! error, so the twin leads where the full model would, at a fraction of the cost (inexact
 //! Gauss-Newton, the adaptive accuracy of Bock's parameter-estimation codes). A start whose warm-up fails begins the full
