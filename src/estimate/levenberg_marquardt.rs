@@ -599,12 +599,11 @@ impl LevenbergMarquardt {
         }
         // The augmented model only where it is convex at the current damping: an A that needs
         // more would shorten the step to nothing (NL2SOL falls back to Gauss-Newton there too).
-        if let (true, Some(term)) = (self.augmented, self.model_term()) {
-            if definite_damping(&jw, &term, &self.d_scale) > self.lambda {
-                self.augmented = false;
-            }
+        let mut term = self.model_term();
+        if self.augmented && term.as_ref().is_some_and(|t| definite_damping(&jw, t, &self.d_scale) > self.lambda) {
+            self.augmented = false;
+            term = self.model_term();
         }
-        let term = self.model_term();
         let Ok(next) = self
             .feasible
             .step(theta, &jw, &rw, term.as_ref(), &self.d_scale, self.lambda)
