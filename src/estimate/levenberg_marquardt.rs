@@ -687,6 +687,29 @@ mod tests {
 
     impl ProfiledScales for Line {}
 
+    /// r(x) = slope x - 1, J = slope: with a small slope, a gentle slope or a plateau.
+    struct Affine {
+        slope: f64,
+    }
+
+    impl Operator for Affine {
+        type Param = DVector<f64>;
+        type Output = DVector<f64>;
+        fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
+            Ok(DVector::from_element(1, self.slope * x[0] - 1.0))
+        }
+    }
+
+    impl Jacobian for Affine {
+        type Param = DVector<f64>;
+        type Jacobian = DMatrix<f64>;
+        fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
+            Ok(DMatrix::from_element(1, 1, self.slope))
+        }
+    }
+
+    impl ProfiledScales for Affine {}
+
     fn run(lm: LevenbergMarquardt, problem: Line, iters: u64) -> (f64, LevenbergMarquardt) {
         let res = Executor::new(problem, lm)
             .configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(iters))
@@ -928,24 +951,8 @@ mod tests {
     /// The scale-free test lets LM go on to the minimum at 1e7.
     #[test]
     fn a_plateau_is_no_stationary_point() {
-        struct Plateau;
-        impl Operator for Plateau {
-            type Param = DVector<f64>;
-            type Output = DVector<f64>;
-            fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
-                Ok(DVector::from_element(1, 1e-7 * x[0] - 1.0))
-            }
-        }
-        impl Jacobian for Plateau {
-            type Param = DVector<f64>;
-            type Jacobian = DMatrix<f64>;
-            fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
-                Ok(DMatrix::from_element(1, 1, 1e-7))
-            }
-        }
-        impl ProfiledScales for Plateau {}
         let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-1e8, 1e8)).with_tol_gradient(1e-6).unwrap();
-        let res = Executor::new(Plateau, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
+        let res = Executor::new(Affine { slope: 1e-7 }, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
         assert!((res.state.get_param().unwrap()[0] - 1e7).abs() <= 1e-3, "{:?}", res.state.get_param());
     }
 
@@ -977,25 +984,9 @@ mod tests {
     /// minimum is 25 decades on, and LM goes there instead of stopping after the first step.
     #[test]
     fn a_step_cut_short_by_the_decade_limit_is_no_levelling_off() {
-        struct Gentle;
-        impl Operator for Gentle {
-            type Param = DVector<f64>;
-            type Output = DVector<f64>;
-            fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
-                Ok(DVector::from_element(1, 0.04 * x[0] - 1.0))
-            }
-        }
-        impl Jacobian for Gentle {
-            type Param = DVector<f64>;
-            type Jacobian = DMatrix<f64>;
-            fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
-                Ok(DMatrix::from_element(1, 1, 0.04))
-            }
-        }
-        impl ProfiledScales for Gentle {}
         let log_box = FeasibleSet::new(DVector::from_element(1, -5.0), DVector::from_element(1, 40.0), vec![super::super::Scale::Log10], &[]);
         let lm = LevenbergMarquardt::new(Loss::L2, log_box).with_tol_objective(0.1).unwrap();
-        let res = Executor::new(Gentle, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(60)).run().unwrap();
+        let res = Executor::new(Affine { slope: 0.04 }, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(60)).run().unwrap();
         let theta = res.state.get_param().unwrap()[0];
         assert!((theta - 25.0).abs() < 1e-6, "theta {theta} after {} iterations, {:?}", res.state.get_iter(), res.solver.termination());
     }
