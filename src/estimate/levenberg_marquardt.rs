@@ -661,9 +661,23 @@ mod tests {
         )
     }
 
-    /// r(x) = x - 3, J = 1; the residual fails to evaluate above `fails_above`.
+    /// r(x) = slope x - target, J = slope; the residual fails to evaluate above `fails_above`.
     struct Line {
+        slope: f64,
+        target: f64,
         fails_above: f64,
+    }
+
+    impl Line {
+        /// r = x - 3.
+        fn to_three(fails_above: f64) -> Self {
+            Line { slope: 1.0, target: 3.0, fails_above }
+        }
+
+        /// r = slope x - 1: with a small slope, a gentle slope or a plateau.
+        fn sloped(slope: f64) -> Self {
+            Line { slope, target: 1.0, fails_above: f64::INFINITY }
+        }
     }
 
     impl Operator for Line {
@@ -673,7 +687,7 @@ mod tests {
             if x[0] > self.fails_above {
                 return Err(Error::msg("evaluation failed"));
             }
-            Ok(DVector::from_element(1, x[0] - 3.0))
+            Ok(DVector::from_element(1, self.slope * x[0] - self.target))
         }
     }
 
@@ -681,34 +695,11 @@ mod tests {
         type Param = DVector<f64>;
         type Jacobian = DMatrix<f64>;
         fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
-            Ok(DMatrix::from_element(1, 1, 1.0))
-        }
-    }
-
-    impl ProfiledScales for Line {}
-
-    /// r(x) = slope x - 1, J = slope: with a small slope, a gentle slope or a plateau.
-    struct Affine {
-        slope: f64,
-    }
-
-    impl Operator for Affine {
-        type Param = DVector<f64>;
-        type Output = DVector<f64>;
-        fn apply(&self, x: &DVector<f64>) -> Result<DVector<f64>, Error> {
-            Ok(DVector::from_element(1, self.slope * x[0] - 1.0))
-        }
-    }
-
-    impl Jacobian for Affine {
-        type Param = DVector<f64>;
-        type Jacobian = DMatrix<f64>;
-        fn jacobian(&self, _x: &DVector<f64>) -> Result<DMatrix<f64>, Error> {
             Ok(DMatrix::from_element(1, 1, self.slope))
         }
     }
 
-    impl ProfiledScales for Affine {}
+    impl ProfiledScales for Line {}
 
     fn run(lm: LevenbergMarquardt, problem: Line, iters: u64) -> (f64, LevenbergMarquardt) {
         let res = Executor::new(problem, lm)
@@ -840,18 +831,14 @@ mod tests {
         };
         let (x, s) = run(
             lm(),
-            Line {
-                fails_above: f64::INFINITY,
-            },
+            Line::to_three(f64::INFINITY),
             1,
         );
         assert!((x - 1.5).abs() < 1e-15);
         assert!((s.lambda() - 1.0 / 3.0).abs() < 1e-15);
         let (x, s) = run(
             lm(),
-            Line {
-                fails_above: f64::INFINITY,
-            },
+            Line::to_three(f64::INFINITY),
             2,
         );
         assert!((x - 2.625).abs() < 1e-15);
@@ -868,10 +855,10 @@ mod tests {
                 .with_tau(1.0)
                 .unwrap()
         };
-        let (x, s) = run(lm(), Line { fails_above: 1.25 }, 1);
+        let (x, s) = run(lm(), Line::to_three(1.25), 1);
         assert_eq!(x, 0.0);
         assert_eq!((s.lambda(), s.nu, s.steps()), (2.0, 4.0, (0, 1)));
-        let (x, s) = run(lm(), Line { fails_above: 1.25 }, 2);
+        let (x, s) = run(lm(), Line::to_three(1.25), 2);
         assert!((x - 1.0).abs() < 1e-15);
         assert!((s.lambda() - 2.0 / 3.0).abs() < 1e-15);
     }
@@ -885,17 +872,13 @@ mod tests {
             .unwrap();
         let (x, s) = run(
             lm.clone(),
-            Line {
-                fails_above: f64::INFINITY,
-            },
+            Line::to_three(f64::INFINITY),
             1,
         );
         assert_eq!(x, 1.0);
         let (x, s2) = run(
             lm,
-            Line {
-                fails_above: f64::INFINITY,
-            },
+            Line::to_three(f64::INFINITY),
             50,
         );
         assert_eq!(x, 1.0);
@@ -952,7 +935,7 @@ mod tests {
     #[test]
     fn a_plateau_is_no_stationary_point() {
         let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-1e8, 1e8)).with_tol_gradient(1e-6).unwrap();
-        let res = Executor::new(Affine { slope: 1e-7 }, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
+        let res = Executor::new(Line::sloped(1e-7), lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(50)).run().unwrap();
         assert!((res.state.get_param().unwrap()[0] - 1e7).abs() <= 1e-3, "{:?}", res.state.get_param());
     }
 
@@ -986,7 +969,7 @@ mod tests {
     fn a_step_cut_short_by_the_decade_limit_is_no_levelling_off() {
         let log_box = FeasibleSet::new(DVector::from_element(1, -5.0), DVector::from_element(1, 40.0), vec![super::super::Scale::Log10], &[]);
         let lm = LevenbergMarquardt::new(Loss::L2, log_box).with_tol_objective(0.1).unwrap();
-        let res = Executor::new(Affine { slope: 0.04 }, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(60)).run().unwrap();
+        let res = Executor::new(Line::sloped(0.04), lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(60)).run().unwrap();
         let theta = res.state.get_param().unwrap()[0];
         assert!((theta - 25.0).abs() < 1e-6, "theta {theta} after {} iterations, {:?}", res.state.get_iter(), res.solver.termination());
     }

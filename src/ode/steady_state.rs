@@ -440,13 +440,18 @@ impl Work<'_> {
     /// `from` and `x_start`, and again at the steady state reached. None when no linear
     /// conservation explains the singular J or the bordered Newton does not converge.
     fn conserved_newton(&mut self, from: &[f64], x_start: &[f64]) -> Result<Option<(Vec<f64>, Conservation)>, IntegrationError> {
+        self.conserved_newton_iterations(from, x_start, self.options.max_newton_iterations)
+    }
+
+    /// `conserved_newton` with at most `iterations` iterations.
+    fn conserved_newton_iterations(&mut self, from: &[f64], x_start: &[f64], iterations: usize) -> Result<Option<(Vec<f64>, Conservation)>, IntegrationError> {
         let Some(w) = self.conserved_combinations(from)? else { return Ok(None) };
         if from != x_start && !self.conserves(&w, x_start)? {
             return Ok(None);
         }
         let totals = w.iter().map(|wk| dot(wk, x_start)).collect();
         let conservation = Conservation { w, totals };
-        match self.newton(from, Some(&conservation)) {
+        match self.newton_iterations(from, Some(&conservation), iterations) {
             Newton::Converged(x) if self.conserves(&conservation.w, &x)? => Ok(Some((x, conservation))),
             _ => Ok(None),
         }
@@ -588,18 +593,7 @@ impl Work<'_> {
         match self.newton_iterations(x, None, 1) {
             Newton::Converged(steady) => Ok(Some(steady)),
             Newton::Failed => Ok(None),
-            Newton::Singular => {
-                let Some(w) = self.conserved_combinations(x)? else { return Ok(None) };
-                if !self.conserves(&w, x_start)? {
-                    return Ok(None);
-                }
-                let totals = w.iter().map(|wk| dot(wk, x_start)).collect();
-                let conservation = Conservation { w, totals };
-                match self.newton_iterations(x, Some(&conservation), 1) {
-                    Newton::Converged(steady) if self.conserves(&conservation.w, &steady)? => Ok(Some(steady)),
-                    _ => Ok(None),
-                }
-            }
+            Newton::Singular => Ok(self.conserved_newton_iterations(x, x_start, 1)?.map(|(steady, _)| steady)),
         }
     }
 
