@@ -94,7 +94,10 @@
 //! its tiny prediction is no sign of convergence, and ended the warm-up of 9 of
 //! Boehm_JProteomeRes2014's 20 starts at their first step), and which the log parameters'
 //! one-decade limit did not cut short (a cut step's model wanted to go farther: a slope too
-//! gentle to gain much per decade, not a minimum). Damping limit: lambda
+//! gentle to gain much per decade, not a minimum); optionally it must hold for several accepted
+//! steps in a row (`with_objective_steps`): on a plateau that steepens, the first step gains a
+//! tiny amount as its tiny prediction said and the next gains ten to a hundred times more than
+//! predicted, where at a minimum the next step gains less still. Damping limit: lambda
 //! above 1e16 (no reduction possible at machine precision). The reason is kept in [`Termination`].
 //!
 //! ## References
@@ -200,6 +203,10 @@ pub struct LevenbergMarquardt {
     /// Whether the next step's model takes A (NL2SOL's choice between the two models).
     augmented: bool,
     stop: Option<Termination>,
+    /// Accepted steps in a row the objective test must hold for before it stops the run.
+    objective_steps: u32,
+    /// Accepted steps in a row it has held for.
+    levelled: u32,
     accepted: usize,
     rejected: usize,
     /// An earlier phase's damping and secant, taken by `init` instead of tau's rule.
@@ -237,6 +244,8 @@ impl LevenbergMarquardt {
             secant: None,
             augmented: false,
             stop: None,
+            objective_steps: 1,
+            levelled: 0,
             accepted: 0,
             rejected: 0,
             carried: None,
@@ -279,6 +288,13 @@ impl LevenbergMarquardt {
     pub fn with_tol_objective(mut self, tol: f64) -> Result<Self, Error> {
         self.tol_objective = check_tolerance(tol, "objective")?;
         Ok(self)
+    }
+
+    /// The objective test stops the run once it has held for `steps` accepted steps in a row
+    /// (1, MINPACK's rule, by default; see the module documentation).
+    pub fn with_objective_steps(mut self, steps: u32) -> Self {
+        self.objective_steps = steps.max(1);
+        self
     }
 
     /// Why the run stopped, when it stopped on one of LM's own criteria.
@@ -485,11 +501,12 @@ where
         // predicted says the model is poor there, not that the objective has levelled off. Nor
         // does a step the log parameters' step limit cut short: its model wanted to go farther,
         // across a plateau (a start where the outputs saturate), not into a minimum.
-        if reduction <= self.tol_objective * cost
+        let levelled = reduction <= self.tol_objective * cost
             && trial.predicted <= self.tol_objective * cost
             && trial.rho <= 2.0
-            && !self.feasible.at_step_limit(&theta, &trial.theta)
-        {
+            && !self.feasible.at_step_limit(&theta, &trial.theta);
+        self.levelled = if levelled { self.levelled + 1 } else { 0 };
+        if self.levelled >= self.objective_steps {
             self.stop = Some(Termination::ObjectiveTolerance);
         }
         let g = self.gradient(&j, &trial.residuals);
@@ -959,6 +976,24 @@ mod tests {
             assert!((theta - 3.8999795566927).abs() < 1e-8, "theta {theta}");
         }
         assert!(carried_iter < fresh_iter, "carried {carried_iter} iterations {carried_steps:?}, fresh {fresh_iter} {fresh_steps:?}");
+    }
+
+    /// With two steps asked, the objective test must hold on two accepted steps in a row: on
+    /// `LargeResidual` from 0 with the loose tolerance 1e-3 the run goes one accepted step past
+    /// where MINPACK's single-step rule stops, and ends nearer theta* (the step after a levelled
+    /// one, on a converging run, levels too).
+    #[test]
+    fn the_objective_test_can_ask_for_levelled_steps_in_a_row() {
+        let run = |steps| {
+            let lm = LevenbergMarquardt::new(Loss::L2, unit_box(-10.0, 20.0)).with_tol_objective(1e-3).unwrap().with_objective_steps(steps);
+            let res = Executor::new(LargeResidual, lm).configure(|s| s.param(DVector::from_element(1, 0.0)).max_iters(40)).run().unwrap();
+            (res.state.get_param().unwrap()[0], res.solver.steps().0, res.solver.termination())
+        };
+        let (one, one_accepted, one_stop) = run(1);
+        let (two, two_accepted, two_stop) = run(2);
+        assert_eq!((one_stop, two_stop), (Some(Termination::ObjectiveTolerance), Some(Termination::ObjectiveTolerance)));
+        assert_eq!(two_accepted, one_accepted + 1, "theta {one} against {two}");
+        assert!((two - 3.8999795566927).abs() < (one - 3.8999795566927).abs(), "theta {one} against {two}");
     }
 
     /// r = 0.04 theta - 1 for a log10 parameter theta: a slope so gentle that a one-decade

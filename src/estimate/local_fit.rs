@@ -26,6 +26,7 @@ pub(super) fn solver(config: &EstimationConfig, feasible: FeasibleSet) -> Result
         .with_tol_gradient(t.gradient)
         .and_then(|s| s.with_tol_step(t.step))
         .and_then(|s| s.with_tol_objective(t.objective))
+        .map(|s| s.with_objective_steps(t.objective_steps))
         .map_err(|e| e.to_string())
 }
 

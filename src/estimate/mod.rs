@@ -22,7 +22,7 @@
 //!
 //! Warm-up: a model may offer a cheaper, less accurate twin of itself
 //! ([`ResidualModel::warm_up`]; for ODE residuals, integration at a looser tolerance). Each start
-//! then runs in two phases: LM on the twin with loose stopping tolerances ([`WARM_UP_TOLERANCES`])
+//! then runs in two phases: LM on the twin to its own minimum ([`WARM_UP_TOLERANCES`])
 //! takes the iterate from the start into the neighbourhood of a minimum, where the accuracy of
 //! the full model is first needed; LM on the full model continues from there (with the warm-up's
 //! damping and secant, `levenberg_marquardt::Memory`) with the normal tolerances, so everything reported (the minimum, its residuals, Jacobian and uncertainty) is
@@ -174,14 +174,19 @@ pub struct NoiseGroups {
     pub estimate: Vec<bool>,
 }
 
-/// Stopping tolerances of the warm-up phase: it ends once an accepted step lowers the objective
-/// by less than 1e-6 of itself (or the step or gradient are as small), i.e. once the iterate is
-/// near a minimum where the full model's accuracy matters; the full phase then converges in a
-/// few iterations. 1e-4 ended it on the first slow step of a start on a plateau, leaving the
-/// whole descent to the full-accuracy phase (a likelihood's sum of squares carries a constant
-/// of the error-model residuals, so its relative reductions look small): on Boehm's 20 starts
-/// 1e-6 takes 1.5 s of CPU where 1e-4 took 2.2 s (benches/README.md, section 11).
-pub const WARM_UP_TOLERANCES: Tolerances = Tolerances { gradient: 1e-6, step: 1e-4, objective: 1e-6 };
+/// Stopping tolerances of the warm-up phase: it ends once two accepted steps in a row lower the
+/// objective by less than 1e-9 of itself (or the step or gradient are as small), i.e. once the
+/// iterate is at the twin's minimum, which lies within the twin's accuracy of the full model's;
+/// the full phase then converges in one to three iterations. A warm-up iteration costs a fifth to
+/// a quarter of a full one, so what the warm-up can do it should: on the PEtab benchmark
+/// problems' 20 starts (seed 1) 1e-9 with two steps takes 23 % fewer integration steps than 1e-6
+/// with one on Boehm_JProteomeRes2014, 20 % on Elowitz_Nature2000, 22 % on Brannmark_JBC2010
+/// (benches/README.md, section 11). The two steps are for a plateau that steepens: its first
+/// step gains a tiny amount, as its model predicted, and the next ten times more than predicted
+/// (three of Boehm's starts ended their warm-up after one step and spent 25 and 11 iterations of
+/// the full phase leaving the plateau). 1e-4 with one step ended the warm-up on the first slow
+/// step of a start on a plateau, leaving the whole descent to the full phase.
+pub const WARM_UP_TOLERANCES: Tolerances = Tolerances { gradient: 1e-6, step: 1e-4, objective: 1e-9, objective_steps: 2 };
 
 /// Stopping tolerances of each local run (see `levenberg_marquardt`).
 #[derive(Debug, Clone, Copy)]
@@ -189,6 +194,8 @@ pub struct Tolerances {
     pub gradient: f64,
     pub step: f64,
     pub objective: f64,
+    /// Accepted steps in a row the objective test must hold for.
+    pub objective_steps: u32,
 }
 
 impl Default for Tolerances {
@@ -197,6 +204,7 @@ impl Default for Tolerances {
             gradient: 1e-10,
             step: 1e-10,
             objective: 1e-10,
+            objective_steps: 1,
         }
     }
 }
@@ -1510,7 +1518,7 @@ mod tests {
     fn field_config(np: usize, nr: usize, initial: f64) -> EstimationConfig {
         let parameters = (0..np).map(|i| param(&format!("t{i}"), initial, -10.0, 10.0, Scale::Lin)).collect();
         let mut config = EstimationConfig::new(parameters, nr);
-        config.tolerances = Tolerances { gradient: 1e-14, step: 1e-14, objective: 1e-15 };
+        config.tolerances = Tolerances { gradient: 1e-14, step: 1e-14, objective: 1e-15, objective_steps: 1 };
         config
     }
 
