@@ -15,7 +15,10 @@ For each of problems/petab/{Boehm_JProteomeRes2014, Brannmark_JBC2010, Elowitz_N
 - a 20-start fit: `ident fit problem.yaml --starts 20 --seed 1` on one thread
   (RAYON_NUM_THREADS=1) against pyPESTO's `minimize` with fides over AMICI on one core, its
   starts drawn by pyPESTO (numpy seeded with 1); best -ln L, starts within 0.1 of the best
-  known optimum, wall time (AMICI's compile not included).
+  known optimum, CPU and wall time (AMICI's compile not included). Each side's fit runs
+  --fit-repeat times (default 3) while one run takes under --fit-budget seconds (default 60),
+  and the table gives the median times with the number of runs: a one-second fit moves by half
+  its time with the machine within an hour, a twenty-minute one hardly.
 
 Both integrate at rtol 1e-8 and atol 1e-10 (ident's defaults for a bare YAML problem, set on
 AMICI's solver); AMICI uses CVODES (BDF) with its default settings otherwise. Medians of
@@ -27,7 +30,8 @@ PATH=$VENV/bin:$PATH pip install amici==1.0.1 scipy petab pypesto fides
 venv's bin/, which must be on PATH). Then, from the project root, after cargo build --release:
 
     PATH=$VENV/bin:$PATH python benches/petab_amici.py [--repeat 5] [--starts 20]
-        [--problems Boehm_JProteomeRes2014 ...] [--no-fit | --fit PROBLEM ...] [--build DIR]
+        [--problems Boehm_JProteomeRes2014 ...] [--no-fit | --fit PROBLEM ...]
+        [--fit-repeat 3] [--fit-budget 60] [--build DIR]
 
 It prints one Markdown table per measure (the tables of benches/README.md, section 11), and
 each problem's figures as one JSON line on stderr (with pyPESTO's best start's parameters,
@@ -45,6 +49,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -71,6 +76,16 @@ def median_time(call, repeat):
     return statistics.median(times), result
 
 
+def repeated(run, fit):
+    """`run()` -> (cpu, wall, result), `fit.repeat` times while one run takes under
+    `fit.budget` seconds of wall time (at least once): the fits of a second or two move by half
+    their time with the machine within an hour, those of many minutes hardly."""
+    runs = [run()]
+    while len(runs) < fit.repeat and runs[0][1] < fit.budget:
+        runs.append(run())
+    return runs
+
+
 def yaml_of(name):
     return ROOT / "problems" / "petab" / name / f"{name}.yaml"
 
@@ -94,26 +109,34 @@ def ident_side(name, repeat, starts, fit, env):
         gradcheck_ok=g["ok"], max_rel_diff=g["max_rel_diff"],
     )
     if fit:
-        with tempfile.TemporaryDirectory() as d:
-            one = dict(env, RAYON_NUM_THREADS="1")
-            before = resource.getrusage(resource.RUSAGE_CHILDREN)
-            start = time.perf_counter()
-            run = subprocess.run(
-                [str(IDENT), "fit", str(yaml_of(name)), "--starts", str(starts), "--seed", "1", "--out", d, "--quiet"],
-                capture_output=True, text=True, env=one,
-            )
-            wall = time.perf_counter() - start
-            after = resource.getrusage(resource.RUSAGE_CHILDREN)
-            cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
-            if run.returncode != 0:
-                raise RuntimeError(f"ident fit {name}: {run.stderr.strip()}")
-            f = json.load(open(Path(d) / "fit.json"))
+        def one_fit():
+            with tempfile.TemporaryDirectory() as d:
+                one = dict(env, RAYON_NUM_THREADS="1")
+                before = resource.getrusage(resource.RUSAGE_CHILDREN)
+                start = time.perf_counter()
+                run = subprocess.run(
+                    [str(IDENT), "fit", str(yaml_of(name)), "--starts", str(starts), "--seed", "1", "--out", d, "--quiet"],
+                    capture_output=True, text=True, env=one,
+                )
+                wall = time.perf_counter() - start
+                after = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpu = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+                if run.returncode != 0:
+                    raise RuntimeError(f"ident fit {name}: {run.stderr.strip()}")
+                return cpu, wall, json.load(open(Path(d) / "fit.json"))
+
+        runs = repeated(one_fit, fit)
+        f = runs[0][2]
         values = f["multistart"]["final_values"]
         finals = [v for v in values if v is not None]
         # Start 0 is the parameter table's nominal point, the collection's best fit; the others
         # are drawn like pyPESTO's, so they are what compares with its starts.
         drawn = [v for v in values[1:] if v is not None]
-        out.update(fit_s=wall, fit_cpu_s=cpu, fit_best=min(finals), fit_finals=finals, fit_drawn=drawn,
+        # ident's fit is deterministic: every repetition ends where the first did.
+        same = all(r[2]["multistart"]["final_values"] == values for r in runs)
+        out.update(fit_s=statistics.median(r[1] for r in runs), fit_cpu_s=statistics.median(r[0] for r in runs),
+                   fit_cpu_runs=[r[0] for r in runs], fit_repeated_same=same,
+                   fit_best=min(finals), fit_finals=finals, fit_drawn=drawn,
                    fit_failed=len(values) - len(finals), lm_iterations=f["counters"]["lm_iterations"])
     return out
 
@@ -176,13 +199,23 @@ def amici_side(name, repeat, starts, fit, build):
         objective.amici_solver.set_absolute_tolerance(ATOL)
         pproblem = importer.create_problem(objective)
         optimizer = pypesto.optimize.FidesOptimizer(verbose=logging.ERROR)
-        cpu_start = time.process_time()
-        start = time.perf_counter()
-        result = pypesto.optimize.minimize(
-            pproblem, optimizer, n_starts=starts, engine=pypesto.engine.SingleCoreEngine(), progress_bar=False
-        )
-        out["fit_s"] = time.perf_counter() - start
-        out["fit_cpu_s"] = time.process_time() - cpu_start
+
+        def one_fit():
+            np.random.seed(1)
+            cpu_start = time.process_time()
+            start = time.perf_counter()
+            result = pypesto.optimize.minimize(
+                pproblem, optimizer, n_starts=starts, engine=pypesto.engine.SingleCoreEngine(), progress_bar=False
+            )
+            return time.process_time() - cpu_start, time.perf_counter() - start, result
+
+        runs = repeated(one_fit, fit)
+        result = runs[0][2]
+        out["fit_s"] = statistics.median(r[1] for r in runs)
+        out["fit_cpu_s"] = statistics.median(r[0] for r in runs)
+        out["fit_cpu_runs"] = [r[0] for r in runs]
+        # pyPESTO's optima vary between runs with the same seed: each repetition's best.
+        out["fit_best_runs"] = [min(float(x.fval) for x in r[2].optimize_result.list if np.isfinite(x.fval)) for r in runs]
         finals = [float(r.fval) for r in result.optimize_result.list if np.isfinite(r.fval)]
         # The best start's parameters (PEtab's parameterScale), to start ident from pyPESTO's optimum.
         best = min(result.optimize_result.list, key=lambda r: r.fval if np.isfinite(r.fval) else np.inf)
@@ -209,6 +242,9 @@ def main():
     parser.add_argument("--problems", nargs="*", default=PROBLEMS)
     parser.add_argument("--no-fit", action="store_true")
     parser.add_argument("--fit", nargs="*", default=None, help="fit only these problems (default: every one measured)")
+    parser.add_argument("--fit-repeat", type=int, default=3, help="fits per side, medians reported (default 3)")
+    parser.add_argument("--fit-budget", type=float, default=60.0,
+                        help="repeat a side's fit only while one takes fewer seconds than this (default 60)")
     parser.add_argument("--build", default=None, help="folder for AMICI's generated models (default: a temporary one)")
     args = parser.parse_args()
     if not IDENT.exists():
@@ -218,7 +254,8 @@ def main():
     results = {}
     for name in args.problems:
         print(f"{name}: ident ...", file=sys.stderr, flush=True)
-        fit = not args.no_fit and (args.fit is None or name in args.fit)
+        wanted = not args.no_fit and (args.fit is None or name in args.fit)
+        fit = SimpleNamespace(repeat=args.fit_repeat, budget=args.fit_budget) if wanted else None
         i = ident_side(name, args.repeat, args.starts, fit, env)
         print(f"{name}: AMICI ...", file=sys.stderr, flush=True)
         a = amici_side(name, args.repeat, args.starts, fit, build)
@@ -241,19 +278,22 @@ def main():
     print(table(["problem", "what", "ident", "AMICI simulate_petab", "AMICI raw solver"], rows))
     if any("fit_s" in i for i, _ in results.values()):
         print(f"\n{args.starts}-start fit, one core: best -ln L, starts within 0.1 of -(reference llh) (ident: all, and"
-              " of the drawn starts 1.., start 0 being the nominal point), failed starts, CPU and wall time\n")
+              " of the drawn starts 1.., start 0 being the nominal point), failed starts, CPU and wall time (medians)\n")
         rows = []
         for name, (i, a) in results.items():
             if "fit_s" not in i:
                 continue
             best = -REFERENCE_LLH[name]
             hits = lambda finals: sum(1 for v in finals if v <= best + 0.1)
+            # The median CPU time, and of how many runs when more than one.
+            cpu = lambda side: f"{side['fit_cpu_s']:.2f}" + (f" (median of {len(side['fit_cpu_runs'])})" if len(side["fit_cpu_runs"]) > 1 else "")
             rows.append([name, f"{best:.4f}", f"{i['fit_best']:.4f}", f"{hits(i['fit_finals'])} ({hits(i['fit_drawn'])})",
-                         i["fit_failed"], f"{i['fit_cpu_s']:.2f}", f"{i['fit_s']:.2f}",
-                         f"{a['fit_best']:.4f}", hits(a["fit_finals"]), a["fit_failed"], f"{a['fit_cpu_s']:.2f}", f"{a['fit_s']:.2f}"])
+                         i["fit_failed"], cpu(i), f"{i['fit_s']:.2f}",
+                         f"{a['fit_best']:.4f}", hits(a["fit_finals"]), a["fit_failed"], cpu(a), f"{a['fit_s']:.2f}",
+                         f"{a['fit_cpu_s'] / i['fit_cpu_s']:.1f}"])
         print(table(["problem", "-ln L at nominal", "ident best", "ident hits (drawn)", "ident failed", "ident CPU (s)",
                      "ident wall (s)", "pyPESTO+fides best", "pyPESTO hits", "pyPESTO failed", "pyPESTO CPU (s)",
-                     "pyPESTO wall (s)"], rows))
+                     "pyPESTO wall (s)", "CPU ratio"], rows))
 
 
 if __name__ == "__main__":
