@@ -69,18 +69,20 @@ fn gradcheck_agrees_on_the_benchmark_problems() {
     }
 }
 
-/// Eleven more of the collection's problems, shipped under problems/petab/ as well, against
-/// AMICI's reference llh (same table, AMICI-dev/AMICI at 3aebbe8). Left out: Beer_MolBioSystems2014
-/// (4.3 MB of data; it matches, 58622.91, when read from a checkout of the collection named by
-/// IDENT_BENCHMARK_MODELS), Fiedler_BMCSystBiol2016, whose input pulse (k11 exp(-t/tau2) (1 -
-/// exp(-t/tau1)), tau2 = 0.02) both integrators step over at rtol 1e-8 (llh -52.13 against 58.58;
-/// 58.5839 at rtol 1e-9 with esdirk5); the models refused or not evaluated (events, the comp
-/// package, Chen's expression depth).
+/// Twelve more of the collection's problems, shipped under problems/petab/ as well, against
+/// AMICI's reference llh (same table, AMICI-dev/AMICI at 3aebbe8). Fiedler_BMCSystBiol2016 starts
+/// at rest (its steady state written as initial assignments) under an input pulse that begins
+/// with t (k11 exp(-t/tau2) (1 - exp(-t/tau1)), tau2 = 0.02): both integrators stepped over it
+/// (llh -52.13) until the starting step took HINIT's cautious branch at rest. Left out:
+/// Beer_MolBioSystems2014 (4.3 MB of data; it matches, 58622.91, when read from a checkout of the
+/// collection named by IDENT_BENCHMARK_MODELS); the models refused or not evaluated (events, the
+/// comp package, Chen's expression depth).
 const COLLECTION: &[(&str, f64)] = &[
     ("Bachmann_MSB2011", 418.40573341425295),
     ("Borghans_BiophysChem1997", 83.3237191357272),
     ("Bruno_JExpBot2016", 46.688176988431806),
     ("Crauste_CellSystems2017", -190.96521897435176),
+    ("Fiedler_BMCSystBiol2016", 58.58390161681),
     ("Fujita_SciSignal2010", 53.08377736998929),
     ("Isensee_JCB2018", -3949.375966548649),
     ("Lucarelli_CellSystems2018", -1681.6059879426584),

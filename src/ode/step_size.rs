@@ -33,7 +33,13 @@ pub fn initial_step(
     // Hairer's norm here scales by y0 alone.
     let d0 = error_norm::augmented(y, y, y, n, rtol, atol);
     let d1 = error_norm::augmented(f0, y, y, n, rtol, atol);
-    let mut h0 = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * d0 / d1 };
+    // HINIT tests the sums of squares against 1e-10, so the norms against 1e-5 (HNW's
+    // "d0 < 1e-5 or d1 < 1e-5"). A start at rest, f0 at rounding level (a steady state written
+    // as initial assignments), must take the cautious h0: 0.01 d0 / d1 is then far beyond the
+    // span, and a probe that far lands past a pulse that begins with t, so the first step
+    // steps over it unseen (Fiedler_BMCSystBiol2016's input, 0.02 h wide, at its nominal
+    // values).
+    let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
     h0 = h0.min(hmax);
     for ((p, &yi), &fi) in probe.iter_mut().zip(y).zip(f0) {
         *p = yi + h0 * fi;

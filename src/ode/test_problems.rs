@@ -149,6 +149,35 @@ impl Equations for Ramp {
     }
 }
 
+/// A system at rest struck by a pulse that begins with t: `y' = 1 - y + a (t / tau^2) e^(-t/tau)`,
+/// at rest at y = 1 (f(0, 1) = 0), the pulse a kick of area a and width tau. With
+/// b = 1/tau - 1: `y = 1 + (y0 - 1) e^-t + a e^-t (1 - e^(-b t) (1 + b t)) / (tau b)^2`.
+pub struct Pulse {
+    info: ModelInfo,
+}
+
+pub fn pulse() -> Box<dyn Model> {
+    BuiltIn::boxed(Pulse { info: info("pulse", &["y"], &[("a", 1.0), ("tau", 0.02)]) })
+}
+
+impl Pulse {
+    pub fn exact(t: f64, y0: f64, a: f64, tau: f64) -> f64 {
+        let b = 1.0 / tau - 1.0;
+        1.0 + (y0 - 1.0) * (-t).exp() + a * (-t).exp() * (1.0 - (-b * t).exp() * (1.0 + b * t)) / (tau * b).powi(2)
+    }
+}
+
+impl Equations for Pulse {
+    fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+    fn rhs<D: DualNum<f64> + Copy>(&self, t: f64, x: &[D], p: &[D], dx: &mut [D]) {
+        let kick = p[0] * t / (p[1] * p[1]) * (-(p[1].recip() * t)).exp();
+        dx[0] = -x[0] + 1.0 + kick;
+    }
+    fn outputs<D: DualNum<f64> + Copy>(&self, _t: f64, _x: &[D], _p: &[D], _y: &mut [D]) {}
+}
+
 /// Lotka-Volterra, `x' = a x - b x y`, `y' = c x y - d y`: nonlinear in states and parameters,
 /// with a periodic orbit, for the sensitivity checks.
 pub struct LotkaVolterra {

@@ -1,6 +1,6 @@
 //! Behaviour of `simulate` against closed forms, finite differences and an independent method.
 
-use super::test_problems::{blow_up, heat, lotka_volterra, logistic, ramp, van_der_pol, Heat, Ramp};
+use super::test_problems::{blow_up, heat, lotka_volterra, logistic, pulse, ramp, van_der_pol, Heat, Pulse, Ramp};
 use super::*;
 use crate::model::{rc_circuit, Constants, Options};
 
@@ -76,6 +76,29 @@ fn a_sample_at_t0_gets_the_initial_values() {
             if t_out.len() > 1 {
                 assert_eq!(traj.state(1), &x0);
             }
+        }
+    }
+}
+
+/// A start at rest, f0 at rounding level (y0 = 1 + 1e-15, so ||f0|| is 1e-7 of the error
+/// scale), followed by a pulse 0.02 wide that begins with t, sampled only at 1, 5 and 10 when
+/// the pulse is long over but its effect is not (y(1) = 1.383): the first step must be
+/// short enough to see it. Both methods at rtol 1e-8 on a contractive problem: a few
+/// tolerances of global error, 1e-6 relative asked. Stepping over the pulse leaves y at 1,
+/// off by a quarter.
+#[test]
+fn a_pulse_from_rest_is_not_stepped_over() {
+    let model = pulse();
+    let (a, tau) = (1.0, 0.02);
+    let p = [a, tau];
+    let x0 = [1.0 + 1e-15];
+    let t_out = [1.0, 5.0, 10.0];
+    for method in Method::ALL {
+        let traj = simulate(&problem(model.as_ref(), &p, &x0, &t_out), method, &options(1e-8, 1e-10)).unwrap();
+        for (k, &t) in t_out.iter().enumerate() {
+            let exact = Pulse::exact(t, x0[0], a, tau);
+            let got = traj.state(k)[0];
+            assert!((got - exact).abs() <= 1e-6 * exact, "{method:?} at t = {t}: {got} against {exact}; {:?}", traj.stats);
         }
     }
 }
