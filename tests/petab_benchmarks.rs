@@ -76,7 +76,8 @@ fn gradcheck_agrees_on_the_benchmark_problems() {
 /// (llh -52.13) until the starting step took HINIT's cautious branch at rest. Left out:
 /// Beer_MolBioSystems2014 (4.3 MB of data; it matches, 58622.91, when read from a checkout of the
 /// collection named by IDENT_BENCHMARK_MODELS); the models refused or not evaluated (events, the
-/// comp package, Chen's expression depth).
+/// comp package) and Chen_MSB2009 (500 states: read, but a dense-LU simulation of it runs for
+/// minutes).
 const COLLECTION: &[(&str, f64)] = &[
     ("Bachmann_MSB2011", 418.40573341425295),
     ("Borghans_BiophysChem1997", 83.3237191357272),

@@ -174,7 +174,8 @@ fn check(e: &Expr, known: &dyn Fn(&str) -> bool, names: &mut BTreeSet<String>) -
     }
 }
 
-/// The expression in the project's grammar, every operation in parentheses; time as `t`.
+/// The expression in the project's grammar, every operation in parentheses but the left operand
+/// of a left-associative chain (`chain`); time as `t`.
 fn print(e: &Expr) -> String {
     match &e.kind {
         ExprKind::Number(v) => {
@@ -188,9 +189,28 @@ fn print(e: &Expr) -> String {
         ExprKind::Name(n) if n == "time" => "t".to_string(),
         ExprKind::Name(n) => n.clone(),
         ExprKind::Unary(op, a) => format!("({op}{})", print(a)),
-        ExprKind::Binary(op, a, b) => format!("({} {op} {})", print(a), print(b)),
+        ExprKind::Binary(..) => format!("({})", chain(e)),
         ExprKind::Call(name, args) => format!("{name}({})", args.iter().map(print).collect::<Vec<_>>().join(", ")),
     }
+}
+
+/// A binary operation without its outer parentheses, and so its left operand when that is an
+/// operation of the same left-associative level (`+ -`, or `* /`): the grammar reads `a - b + c`
+/// as `(a - b) + c`, so the text means the same, and a sum of many terms is not nested as deep
+/// as it is long (the parser refuses nesting beyond 100 levels; Chen_MSB2009's observables sum
+/// 200 species).
+fn chain(e: &Expr) -> String {
+    let level = |op: &str| match op {
+        "+" | "-" => Some(0),
+        "*" | "/" => Some(1),
+        _ => None,
+    };
+    let ExprKind::Binary(op, a, b) = &e.kind else { return print(e) };
+    let left = match &a.kind {
+        ExprKind::Binary(inner, ..) if level(inner).is_some() && level(inner) == level(op) => chain(a),
+        _ => print(a),
+    };
+    format!("{left} {op} {}", print(b))
 }
 
 #[cfg(test)]
@@ -239,6 +259,23 @@ mod tests {
         assert!(close(eval("piecewise(1, x < 2, 3, x < 5, 7)", 4.0), 3.0));
         assert!(close(eval("piecewise(1, x < 2, 3, x < 5, 7)", 9.0), 7.0));
         assert!(close(eval("1e-3 * x - 2.5E2", 1.0), 1e-3 - 250.0));
+    }
+
+    /// A left-associative chain prints without nesting its left operands: it means what it did,
+    /// and a long sum is not refused as too deeply nested (a sum of 300 terms printed fully
+    /// parenthesised nests 299 levels); right operands keep their parentheses.
+    #[test]
+    fn chains_print_flat_and_mean_the_same() {
+        let text = |source: &str| translate(source, &|_| true).unwrap().text;
+        assert_eq!(text("a - b + c"), "(a - b + c)");
+        assert_eq!(text("a / b * c"), "(a / b * c)");
+        assert_eq!(text("a - (b + c)"), "(a - (b + c))");
+        assert_eq!(text("a + b * c - d"), "(a + (b * c) - d)");
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs().max(1.0);
+        assert!(close(eval("x - 1 + x", 2.0), 3.0));
+        assert!(close(eval("x / 2 * 3", 4.0), 6.0));
+        assert!(close(eval("x - (1 - x)", 2.0), 3.0));
+        assert!(close(eval(&vec!["x"; 300].join(" + "), 0.5), 150.0));
     }
 
     #[test]
